@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The subcommands of the `sast` executable. Each add* function registers one subcommand on
+// `app`; its callback stores the command's exit status in `status`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace sast::cli {
+
+/// Exit statuses shared by all subcommands (docs/formats.md).
+enum Status : int {
+  kOk = 0,
+  kInvalid = 1,    ///< a valid file that describes an invalid problem or plan
+  kMalformed = 2,  ///< unreadable or malformed input, bad arguments
+  kNoPlan = 3,     ///< no plan within the time limit
+};
+
+}  // namespace sast::cli

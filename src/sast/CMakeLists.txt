@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# One folder = one module; each adds its sources to the `sast` target.
+add_subdirectory(core)

@@ -1,0 +1,412 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sast/core/problem_io.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "sast/core/error.h"
+
+namespace sast {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Strict reader over a YAML node: every accessor knows its key path for error messages.
+class Reader {
+ public:
+  Reader(YAML::Node node, std::string path) : node_(std::move(node)), path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError((path_.empty() ? std::string("(top level)") : path_) + ": " + what);
+  }
+
+  const std::string& path() const { return path_; }
+  bool isMap() const { return node_.IsMap(); }
+
+  void requireMap() const {
+    if (!node_.IsMap()) fail("expected a mapping");
+  }
+  void requireSeq() const {
+    if (!node_.IsSequence()) fail("expected a sequence");
+  }
+
+  /// Fails on any key not in `allowed`.
+  void allowKeys(std::initializer_list<const char*> allowed) const {
+    requireMap();
+    std::set<std::string> ok(allowed.begin(), allowed.end());
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!ok.count(key)) child(key).fail("unknown key");
+    }
+  }
+
+  bool has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+
+  Reader child(const std::string& key) const {
+    return Reader(node_[key], path_.empty() ? key : path_ + "." + key);
+  }
+  Reader required(const std::string& key) const {
+    requireMap();
+    if (!has(key)) child(key).fail("missing required key");
+    return child(key);
+  }
+  std::size_t size() const { return node_.size(); }
+  Reader at(std::size_t i) const {
+    return Reader(node_[i], path_ + "[" + std::to_string(i) + "]");
+  }
+
+  double number() const {
+    if (!node_.IsScalar()) fail("expected a number");
+    double v = 0.0;
+    try {
+      v = node_.as<double>();
+    } catch (const YAML::Exception&) {
+      fail("expected a number, got '" + node_.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail("must be a finite number, got '" + node_.Scalar() + "'");
+    return v;
+  }
+  std::string string() const {
+    if (!node_.IsScalar()) fail("expected a string");
+    return node_.Scalar();
+  }
+  std::vector<double> numbers() const {
+    requireSeq();
+    std::vector<double> v;
+    for (std::size_t i = 0; i < size(); ++i) v.push_back(at(i).number());
+    return v;
+  }
+  std::vector<std::string> strings() const {
+    requireSeq();
+    std::vector<std::string> v;
+    for (std::size_t i = 0; i < size(); ++i) v.push_back(at(i).string());
+    return v;
+  }
+  Eigen::Vector3d vec3() const {
+    const std::vector<double> v = numbers();
+    if (v.size() != 3) fail("expected 3 numbers, got " + std::to_string(v.size()));
+    return {v[0], v[1], v[2]};
+  }
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  YAML::Node node_;
+  std::string path_;
+};
+
+Pose readPose(const Reader& r) {
+  r.allowKeys({"xyz", "rpy", "quat"});
+  const Eigen::Vector3d xyz = r.required("xyz").vec3();
+  if (r.has("rpy") && r.has("quat")) r.fail("give rpy or quat, not both");
+  if (r.has("quat")) {
+    const Reader qr = r.child("quat");
+    const std::vector<double> q = qr.numbers();
+    if (q.size() != 4) qr.fail("expected 4 numbers [qx, qy, qz, qw], got " + std::to_string(q.size()));
+    const Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);
+    if (quat.norm() < 1e-6) qr.fail("quaternion norm is below 1e-6");
+    return poseFromXyzQuat(xyz, quat);
+  }
+  if (r.has("rpy")) return poseFromXyzRpy(xyz, r.child("rpy").vec3());
+  return poseFromXyzRpy(xyz, Eigen::Vector3d::Zero());
+}
+
+/// Reads the shape keys of an obstacle or object entry.
+Shape readShape(const Reader& r) {
+  const Reader t = r.required("shape");
+  const std::string type = t.string();
+  const auto forbid = [&](const char* key) {
+    if (r.has(key)) r.child(key).fail(std::string("not a key of a ") + type);
+  };
+  if (type == "box") {
+    forbid("radius");
+    forbid("length");
+    return Shape::box(r.required("size").vec3());
+  }
+  if (type == "sphere") {
+    forbid("size");
+    forbid("length");
+    return Shape::sphere(r.required("radius").number());
+  }
+  if (type == "cylinder") {
+    forbid("size");
+    return Shape::cylinder(r.required("radius").number(), r.required("length").number());
+  }
+  t.fail("unknown shape '" + type + "' (expected box, sphere or cylinder)");
+}
+
+RobotSpec readRobot(const Reader& r, const fs::path& base_dir) {
+  r.allowKeys({"model", "urdf", "arm_joints", "tcp_link", "tcp_offset", "gripper", "base", "start"});
+  RobotSpec spec;
+  if (r.has("model") == r.has("urdf")) r.fail("give exactly one of model or urdf");
+  if (r.has("model")) {
+    spec.model = r.child("model").string();
+    if (spec.model != "panda") r.child("model").fail("unknown built-in model '" + spec.model + "' (known: panda)");
+    for (const char* key : {"arm_joints", "tcp_link", "tcp_offset", "gripper"})
+      if (r.has(key)) r.child(key).fail("only for urdf robots");
+  } else {
+    const std::string urdf = r.child("urdf").string();
+    if (urdf.empty()) r.child("urdf").fail("must not be empty");
+    spec.urdf = fs::path(urdf).is_absolute() ? urdf : (base_dir / urdf).lexically_normal().string();
+    spec.arm_joints = r.required("arm_joints").strings();
+    if (spec.arm_joints.empty()) r.child("arm_joints").fail("must not be empty");
+    spec.tcp_link = r.required("tcp_link").string();
+    if (r.has("tcp_offset")) spec.tcp_offset = readPose(r.child("tcp_offset"));
+    if (r.has("gripper")) {
+      const Reader g = r.child("gripper");
+      g.allowKeys({"max_opening", "finger_depth"});
+      GripperSpec gs;
+      if (g.has("max_opening")) gs.max_opening = g.child("max_opening").number();
+      if (g.has("finger_depth")) gs.finger_depth = g.child("finger_depth").number();
+      if (!(gs.max_opening > 0)) g.child("max_opening").fail("must be positive");
+      if (!(gs.finger_depth > 0)) g.child("finger_depth").fail("must be positive");
+      spec.gripper = gs;
+    }
+  }
+  if (r.has("base")) spec.base = readPose(r.child("base"));
+  spec.start = r.required("start").numbers();
+  const std::size_t dof = spec.model == "panda" ? 7 : spec.arm_joints.size();
+  if (spec.start.size() != dof)
+    r.child("start").fail("expected " + std::to_string(dof) + " joint values, got " +
+                          std::to_string(spec.start.size()));
+  return spec;
+}
+
+PhysicsParams readPhysics(const Reader& r) {
+  r.allowKeys({"time_step", "settle_time", "displacement_tolerance", "friction"});
+  PhysicsParams p;
+  const auto opt = [&](const char* key, double& v) {
+    if (r.has(key)) v = r.child(key).number();
+  };
+  opt("time_step", p.time_step);
+  opt("settle_time", p.settle_time);
+  opt("displacement_tolerance", p.displacement_tolerance);
+  opt("friction", p.friction);
+  return p;
+}
+
+Arrangement readArrangement(const Reader& r, const std::vector<Object>& objects) {
+  r.requireMap();
+  Arrangement a(objects.size(), Pose::Identity());
+  std::vector<bool> seen(objects.size(), false);
+  for (const auto& kv : r.node()) {
+    const std::string name = kv.first.as<std::string>();
+    std::size_t i = 0;
+    while (i < objects.size() && objects[i].name != name) ++i;
+    if (i == objects.size()) r.child(name).fail("no object of that name");
+    a[i] = readPose(r.child(name));
+    seen[i] = true;
+  }
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    if (!seen[i]) r.child(objects[i].name).fail("object has no pose");
+  return a;
+}
+
+Problem parseDocument(const YAML::Node& root, const fs::path& base_dir) {
+  const Reader r(root, "");
+  r.allowKeys({"name", "robot", "physics", "workspace", "obstacles", "objects", "start", "goal"});
+  Problem::Data d;
+  d.name = r.required("name").string();
+  d.robot = readRobot(r.required("robot"), base_dir);
+  if (r.has("physics")) d.physics = readPhysics(r.child("physics"));
+  if (r.has("workspace")) {
+    const Reader w = r.child("workspace");
+    w.allowKeys({"min", "max"});
+    d.workspace.min = w.required("min").vec3();
+    d.workspace.max = w.required("max").vec3();
+  }
+  if (r.has("obstacles")) {
+    const Reader obs = r.child("obstacles");
+    if (!obs.node().IsNull()) {
+      obs.requireSeq();
+      for (std::size_t i = 0; i < obs.size(); ++i) {
+        const Reader e = obs.at(i);
+        e.allowKeys({"name", "shape", "size", "radius", "length", "pose"});
+        d.obstacles.push_back({e.required("name").string(), readShape(e), readPose(e.required("pose"))});
+      }
+    }
+  }
+  const Reader objs = r.required("objects");
+  objs.requireSeq();
+  if (objs.size() == 0) objs.fail("needs at least one object");
+  for (std::size_t i = 0; i < objs.size(); ++i) {
+    const Reader e = objs.at(i);
+    e.allowKeys({"name", "shape", "size", "radius", "length", "mass"});
+    Object o{e.required("name").string(), readShape(e), 0.1};
+    if (e.has("mass")) o.mass = e.child("mass").number();
+    d.objects.push_back(o);
+  }
+  // Duplicate names are checked by Problem; check them first here so that the arrangement
+  // reader's name lookup is unambiguous.
+  Problem::Data names_only;
+  names_only.objects = d.objects;
+  names_only.obstacles = d.obstacles;
+  names_only.start = names_only.goal = Arrangement(d.objects.size(), Pose::Identity());
+  Problem{names_only};
+  d.start = readArrangement(r.required("start"), d.objects);
+  d.goal = readArrangement(r.required("goal"), d.objects);
+  return Problem(std::move(d));
+}
+
+// ---- writing ----
+
+void emitVec(YAML::Emitter& e, const Eigen::Vector3d& v) {
+  e << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+}
+
+void emitPose(YAML::Emitter& e, const Pose& p) {
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "xyz" << YAML::Value;
+  emitVec(e, p.translation());
+  if (!p.linear().isIdentity(0.0)) {
+    const Eigen::Quaterniond q(p.linear());
+    e << YAML::Key << "quat" << YAML::Value << YAML::Flow << YAML::BeginSeq << q.x() << q.y()
+      << q.z() << q.w() << YAML::EndSeq;
+  }
+  e << YAML::EndMap;
+}
+
+void emitShape(YAML::Emitter& e, const Shape& s) {
+  e << YAML::Key << "shape" << YAML::Value << shapeTypeName(s.type);
+  switch (s.type) {
+    case Shape::Type::Box:
+      e << YAML::Key << "size" << YAML::Value;
+      emitVec(e, s.size);
+      break;
+    case Shape::Type::Sphere:
+      e << YAML::Key << "radius" << YAML::Value << s.radius;
+      break;
+    case Shape::Type::Cylinder:
+      e << YAML::Key << "radius" << YAML::Value << s.radius << YAML::Key << "length"
+        << YAML::Value << s.length;
+      break;
+  }
+}
+
+void emitArrangement(YAML::Emitter& e, const Problem& p, const Arrangement& a) {
+  e << YAML::BeginMap;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    e << YAML::Key << p.objects()[i].name << YAML::Value;
+    emitPose(e, a[i]);
+  }
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+Problem parseProblem(const std::string& yaml, const std::string& file) {
+  try {
+    YAML::Node root;
+    try {
+      root = YAML::Load(yaml);
+    } catch (const YAML::Exception& ex) {
+      throw InputError("line " + std::to_string(ex.mark.line + 1) + ": YAML syntax error: " +
+                       ex.msg);
+    }
+    if (!root.IsMap()) throw InputError("(top level): expected a mapping of problem keys");
+    return parseDocument(root, fs::absolute(fs::path(file)).parent_path());
+  } catch (const InputError& ex) {
+    throw InputError(file + ": " + ex.what());
+  } catch (const YAML::Exception& ex) {
+    throw InputError(file + ": " + ex.msg);
+  }
+}
+
+Problem loadProblem(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseProblem(ss.str(), path);
+}
+
+std::string problemToYaml(const Problem& p) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << p.name();
+  const RobotSpec& r = p.robot();
+  e << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
+  if (!r.model.empty()) {
+    e << YAML::Key << "model" << YAML::Value << r.model;
+  } else {
+    e << YAML::Key << "urdf" << YAML::Value << r.urdf;
+    e << YAML::Key << "arm_joints" << YAML::Value << YAML::Flow << r.arm_joints;
+    e << YAML::Key << "tcp_link" << YAML::Value << r.tcp_link;
+    e << YAML::Key << "tcp_offset" << YAML::Value;
+    emitPose(e, r.tcp_offset);
+    if (r.gripper) {
+      e << YAML::Key << "gripper" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+        << "max_opening" << YAML::Value << r.gripper->max_opening << YAML::Key
+        << "finger_depth" << YAML::Value << r.gripper->finger_depth << YAML::EndMap;
+    }
+  }
+  e << YAML::Key << "base" << YAML::Value;
+  emitPose(e, r.base);
+  e << YAML::Key << "start" << YAML::Value << YAML::Flow << r.start;
+  e << YAML::EndMap;
+  const PhysicsParams& ph = p.physics();
+  e << YAML::Key << "physics" << YAML::Value << YAML::BeginMap << YAML::Key << "time_step"
+    << YAML::Value << ph.time_step << YAML::Key << "settle_time" << YAML::Value
+    << ph.settle_time << YAML::Key << "displacement_tolerance" << YAML::Value
+    << ph.displacement_tolerance << YAML::Key << "friction" << YAML::Value << ph.friction
+    << YAML::EndMap;
+  e << YAML::Key << "workspace" << YAML::Value << YAML::BeginMap << YAML::Key << "min"
+    << YAML::Value;
+  emitVec(e, p.workspace().min);
+  e << YAML::Key << "max" << YAML::Value;
+  emitVec(e, p.workspace().max);
+  e << YAML::EndMap;
+  e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+  for (const Obstacle& o : p.obstacles()) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << o.name;
+    emitShape(e, o.shape);
+    e << YAML::Key << "pose" << YAML::Value;
+    emitPose(e, o.pose);
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
+  for (const Object& o : p.objects()) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << o.name;
+    emitShape(e, o.shape);
+    e << YAML::Key << "mass" << YAML::Value << o.mass << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "start" << YAML::Value;
+  emitArrangement(e, p, p.start());
+  e << YAML::Key << "goal" << YAML::Value;
+  emitArrangement(e, p, p.goal());
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot write file");
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw InputError(path + ": write failed");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot write file: " + ec.message());
+  }
+}
+
+void saveProblem(const Problem& problem, const std::string& path) {
+  writeFileAtomically(path, problemToYaml(problem));
+}
+
+}  // namespace sast

@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sast/core/error.h"
+#include "sast/core/problem_io.h"
+
+namespace sast {
+namespace {
+
+const std::string kFile = std::string(SAST_TEST_DATA) + "/two_cubes.yaml";
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// The error message of parsing `yaml`, or "" when it parses.
+std::string parseError(const std::string& yaml) {
+  try {
+    parseProblem(yaml, "bad.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// The test problem's text with the first occurrence of `from` replaced by `to`.
+std::string edited(const std::string& from, const std::string& to) {
+  std::string text = readText(kFile);
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+void expectError(const std::string& yaml, const std::string& key, const std::string& what) {
+  const std::string msg = parseError(yaml);
+  ASSERT_FALSE(msg.empty()) << "expected an error about " << key;
+  EXPECT_EQ(msg.rfind("bad.yaml: ", 0), 0u) << msg;
+  EXPECT_NE(msg.find(key), std::string::npos) << msg;
+  EXPECT_NE(msg.find(what), std::string::npos) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
+}
+
+TEST(ProblemIo, LoadsEveryPart) {
+  const Problem p = loadProblem(kFile);
+  EXPECT_EQ(p.name(), "two-cubes");
+  EXPECT_EQ(p.robot().model, "panda");
+  ASSERT_EQ(p.robot().start.size(), 7u);
+  EXPECT_DOUBLE_EQ(p.robot().start[3], -2.356);
+  ASSERT_EQ(p.obstacles().size(), 3u);
+  EXPECT_EQ(p.obstacles()[1].shape.type, Shape::Type::Sphere);
+  EXPECT_DOUBLE_EQ(p.obstacles()[2].shape.length, 0.1);
+  EXPECT_NEAR(rotationAngle(p.obstacles()[2].pose, Pose::Identity()), 0.3, 1e-12);
+  ASSERT_EQ(p.objects().size(), 2u);
+  EXPECT_EQ(p.objectIndex("can"), 1);
+  EXPECT_EQ(p.objectIndex("nope"), -1);
+  EXPECT_DOUBLE_EQ(p.objects()[1].mass, 0.2);
+  EXPECT_NEAR(p.goal()[0].translation().z(), 0.125, 1e-15);
+  // quat [0, 0, sin(pi/8), cos(pi/8)] is a 45 degree yaw.
+  EXPECT_NEAR(rotationAngle(p.start()[1], Pose::Identity()), M_PI / 4, 1e-6);
+  EXPECT_DOUBLE_EQ(p.workspace().max.z(), 0.35);
+}
+
+TEST(ProblemIo, DefaultsWhenOptionalSectionsAreAbsent) {
+  std::string yaml = readText(kFile);
+  const auto from = yaml.find("physics:"), to = yaml.find("obstacles:");
+  yaml.erase(from, to - from);
+  const Problem p = parseProblem(yaml, "x.yaml");
+  EXPECT_DOUBLE_EQ(p.physics().time_step, 0.001);
+  EXPECT_DOUBLE_EQ(p.physics().settle_time, 1.0);
+  EXPECT_DOUBLE_EQ(p.physics().displacement_tolerance, 0.005);
+  EXPECT_DOUBLE_EQ(p.physics().friction, 0.8);
+  EXPECT_DOUBLE_EQ(p.workspace().min.x(), 0.30);
+}
+
+TEST(ProblemIo, RoundTripGivesTheSameProblem) {
+  const Problem a = loadProblem(kFile);
+  const std::string path = (std::filesystem::temp_directory_path() / "sast_roundtrip.yaml").string();
+  saveProblem(a, path);
+  const Problem b = loadProblem(path);
+  // Exact to rounding: rotations pass through a quaternion on the way.
+  EXPECT_EQ(b.name(), a.name());
+  EXPECT_EQ(b.robot().start, a.robot().start);
+  EXPECT_TRUE(approxEqual(b.start(), a.start(), 1e-12));
+  EXPECT_TRUE(approxEqual(b.goal(), a.goal(), 1e-12));
+  ASSERT_EQ(b.obstacles().size(), a.obstacles().size());
+  for (std::size_t i = 0; i < a.obstacles().size(); ++i) {
+    EXPECT_EQ(b.obstacles()[i].name, a.obstacles()[i].name);
+    EXPECT_TRUE(approxEqual(b.obstacles()[i].pose, a.obstacles()[i].pose, 1e-12));
+    EXPECT_EQ(b.obstacles()[i].shape.halfExtents(), a.obstacles()[i].shape.halfExtents());
+  }
+  EXPECT_EQ(b.objects()[1].mass, a.objects()[1].mass);
+  EXPECT_EQ(b.objects()[1].shape.type, Shape::Type::Cylinder);
+  EXPECT_TRUE(approxEqual(b.robot().base, a.robot().base, 1e-12));
+  EXPECT_EQ(b.physics().friction, a.physics().friction);
+  EXPECT_EQ(b.workspace().min, a.workspace().min);
+  std::filesystem::remove(path);
+}
+
+TEST(ProblemIo, UrdfRobotPathIsRelativeToTheFile) {
+  const std::string yaml = edited("model: panda", R"(urdf: robots/arm.urdf
+  arm_joints: [j1, j2]
+  tcp_link: tool0
+  tcp_offset: {xyz: [0, 0, 0.1]}
+  gripper: {max_opening: 0.06})");
+  std::string fixed = yaml;
+  fixed.replace(fixed.find("[0, -0.785, 0, -2.356, 0, 1.571, 0.785]"), 39, "[0, 0.5]");
+  const Problem p = parseProblem(fixed, "/data/problems/p.yaml");
+  EXPECT_EQ(p.robot().urdf, "/data/problems/robots/arm.urdf");
+  EXPECT_EQ(p.robot().arm_joints.size(), 2u);
+  EXPECT_NEAR(p.robot().tcp_offset.translation().z(), 0.1, 1e-15);
+  ASSERT_TRUE(p.robot().gripper.has_value());
+  EXPECT_DOUBLE_EQ(p.robot().gripper->max_opening, 0.06);
+  EXPECT_DOUBLE_EQ(p.robot().gripper->finger_depth, 0.04);
+  const Problem q = parseProblem(problemToYaml(p), "/elsewhere/q.yaml");
+  EXPECT_EQ(q.robot().urdf, p.robot().urdf);
+}
+
+TEST(ProblemIo, MalformedYaml) {
+  expectError("name: x\nrobot: {model: panda\n", "line", "YAML syntax error");
+  expectError("- just\n- a list\n", "top level", "expected a mapping");
+}
+
+TEST(ProblemIo, TruncatedFile) {
+  const std::string text = readText(kFile);
+  expectError(text.substr(0, text.find("start:\n  c0")), "start", "missing required key");
+  expectError(text.substr(0, text.find("  can: {xyz: [0.5, 0.0")), "goal.can", "object has no pose");
+}
+
+TEST(ProblemIo, MissingKeys) {
+  expectError(edited("name: two-cubes\n", ""), "name", "missing required key");
+  expectError(edited("{name: c0, shape: box, ", "{shape: box, "), "objects[0].name",
+              "missing required key");
+  expectError(edited("size: [0.05, 0.05, 0.05], mass: 0.1", "mass: 0.1"), "objects[0].size",
+              "missing required key");
+  expectError(edited("pose: {xyz: [0.5, 0, -0.05]}", "pose: {rpy: [0, 0, 0]}"),
+              "obstacles[0].pose.xyz", "missing required key");
+}
+
+TEST(ProblemIo, UnknownKeys) {
+  expectError(edited("friction: 0.8", "fricton: 0.8"), "physics.fricton", "unknown key");
+  expectError(edited("name: two-cubes", "name: two-cubes\ncolour: red"), "colour", "unknown key");
+  expectError(edited("mass: 0.2", "mass: 0.2, colour: red"), "objects[1].colour", "unknown key");
+  expectError(edited("model: panda", "model: kuka"), "robot.model", "unknown built-in model");
+  expectError(edited("shape: sphere", "shape: cone"), "obstacles[1].shape", "unknown shape");
+  expectError(edited("  c0: {xyz: [0.5, 0.0, 0.125]}", "  c9: {xyz: [0.5, 0.0, 0.125]}"),
+              "goal.c9", "no object of that name");
+}
+
+TEST(ProblemIo, WrongTypes) {
+  expectError(edited("time_step: 0.001", "time_step: fast"), "physics.time_step",
+              "expected a number");
+  expectError(edited("size: [1.0, 1.2, 0.1]", "size: 1.0"), "obstacles[0].size",
+              "expected a sequence");
+  expectError(edited("size: [1.0, 1.2, 0.1]", "size: [1.0, 1.2]"), "obstacles[0].size",
+              "expected 3 numbers");
+  expectError(edited("name: two-cubes", "name: [a, b]"), "name", "expected a string");
+  expectError(edited("quat: [0, 0, 0.3826834, 0.9238795]", "quat: [0, 0, 0]"), "start.can.quat",
+              "expected 4 numbers");
+  expectError(edited("start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]", "start: [0, 1]"),
+              "robot.start", "expected 7 joint values");
+}
+
+TEST(ProblemIo, BadValues) {
+  expectError(edited("size: [0.05, 0.05, 0.05]", "size: [0.05, -0.05, 0.05]"), "objects[0].size",
+              "positive");
+  expectError(edited("radius: 0.015", "radius: 0"), "obstacles[1].radius", "positive");
+  expectError(edited("mass: 0.2", "mass: -1"), "objects[1].mass", "positive");
+  expectError(edited("xyz: [0.5, 0.0, 0.025]", "xyz: [0.5, .nan, 0.025]"), "start.c0.xyz[1]",
+              "finite");
+  expectError(edited("friction: 0.8", "friction: .inf"), "physics.friction", "finite");
+  expectError(edited("quat: [0, 0, 0.3826834, 0.9238795]", "quat: [0, 0, 0, 0]"),
+              "start.can.quat", "norm");
+  expectError(edited("{xyz: [0.5, 0.0, 0.125]}", "{xyz: [0.5, 0.0, 0.125], rpy: [0, 0, 0], quat: [0, 0, 0, 1]}"),
+              "goal.c0", "not both");
+  expectError(edited("min: [0.30, -0.35, 0.00]", "min: [0.80, -0.35, 0.00]"), "workspace",
+              "min must not exceed max");
+}
+
+TEST(ProblemIo, DuplicateNames) {
+  expectError(edited("{name: can,", "{name: c0,"), "objects[1].name", "duplicate name 'c0'");
+  expectError(edited("{name: bump0,", "{name: table,"), "obstacles[1].name",
+              "duplicate name 'table'");
+  expectError(edited("{name: c0,", "{name: table,"), "objects[0].name", "duplicate name 'table'");
+}
+
+TEST(ProblemIo, ObjectWithoutStartOrGoalPose) {
+  expectError(edited("  c0: {xyz: [0.5, 0.0, 0.025]}\n", ""), "start.c0", "object has no pose");
+  expectError(edited("  can: {xyz: [0.5, 0.0, 0.05]}\n", ""), "goal.can", "object has no pose");
+}
+
+TEST(ProblemIo, MissingFile) {
+  try {
+    loadProblem("/nonexistent/p.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/p.yaml: cannot open file"),
+              std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace sast
