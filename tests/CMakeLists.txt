@@ -13,3 +13,4 @@ function(sast_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(io)

@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # One folder = one module; each adds its sources to the `sast` target.
 add_subdirectory(core)
+add_subdirectory(io)

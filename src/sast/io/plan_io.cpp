@@ -1,0 +1,276 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sast/io/plan_io.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "sast/core/error.h"
+#include "sast/core/problem_io.h"
+
+namespace sast {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr const char* kFormat = "sast-plan/1";
+
+// ---- writing ----
+
+Json poseJson(const Pose& p) {
+  const Eigen::Quaterniond q(p.linear());
+  const Eigen::Vector3d t = p.translation();
+  return Json{{"xyz", {t.x(), t.y(), t.z()}}, {"quat", {q.x(), q.y(), q.z(), q.w()}}};
+}
+
+Json pathJson(const JointPath& path) {
+  Json j = Json::array();
+  for (const JointVector& q : path) j.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+  return j;
+}
+
+/// Appends `j` to `out`, on one line when that fits in 100 columns, else one member per line.
+void emit(const Json& j, int indent, std::string& out) {
+  const std::string flat = j.dump();
+  if (!j.is_structured() || j.empty() || indent + flat.size() <= 100) {
+    out += flat;
+    return;
+  }
+  const std::string pad(indent + 2, ' ');
+  out += j.is_object() ? "{\n" : "[\n";
+  bool first = true;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (!first) out += ",\n";
+    first = false;
+    out += pad;
+    if (j.is_object()) out += Json(it.key()).dump() + ": ";
+    emit(it.value(), indent + 2, out);
+  }
+  out += "\n" + std::string(indent, ' ') + (j.is_object() ? "}" : "]");
+}
+
+// ---- reading ----
+
+/// Strict reader over a JSON value: every accessor knows its key path for error messages.
+class Reader {
+ public:
+  Reader(const Json& node, std::string path) : node_(node), path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError((path_.empty() ? std::string("(top level)") : path_) + ": " + what);
+  }
+
+  /// Requires an object whose keys are exactly `keys`.
+  void requireKeys(std::initializer_list<const char*> keys) const {
+    if (!node_.is_object()) fail("expected an object");
+    const std::set<std::string> ok(keys.begin(), keys.end());
+    for (auto it = node_.begin(); it != node_.end(); ++it)
+      if (!ok.count(it.key())) child(it.key()).fail("unknown key");
+    for (const char* key : keys)
+      if (!node_.contains(key)) throw InputError(keyPath(key) + ": missing required key");
+  }
+
+  /// The path of member `key` (which need not exist).
+  std::string keyPath(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
+  Reader child(const std::string& key) const { return Reader(node_.at(key), keyPath(key)); }
+  /// The elements of an array.
+  std::vector<Reader> elements() const {
+    if (!node_.is_array()) fail("expected an array");
+    std::vector<Reader> v;
+    for (std::size_t i = 0; i < node_.size(); ++i)
+      v.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]");
+    return v;
+  }
+
+  double number() const {
+    if (!node_.is_number()) fail("expected a number");  // the parser rejects NaN and overflow
+    return node_.get<double>();
+  }
+  std::uint64_t count() const {
+    if (!node_.is_number_unsigned()) fail("expected a non-negative integer");
+    return node_.get<std::uint64_t>();
+  }
+  bool boolean() const {
+    if (!node_.is_boolean()) fail("expected true or false");
+    return node_.get<bool>();
+  }
+  std::string string() const {
+    if (!node_.is_string()) fail("expected a string");
+    return node_.get<std::string>();
+  }
+  std::vector<double> numbers(std::size_t n) const {
+    std::vector<double> v;
+    for (const Reader& e : elements()) v.push_back(e.number());
+    if (v.size() != n)
+      fail("expected " + std::to_string(n) + " numbers, got " + std::to_string(v.size()));
+    return v;
+  }
+  const Json& node() const { return node_; }
+
+ private:
+  const Json& node_;
+  std::string path_;
+};
+
+Pose readPose(const Reader& r) {
+  r.requireKeys({"xyz", "quat"});
+  const std::vector<double> t = r.child("xyz").numbers(3);
+  const std::vector<double> q = r.child("quat").numbers(4);
+  const Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);
+  if (quat.norm() < 1e-6) r.child("quat").fail("quaternion norm is below 1e-6");
+  return poseFromXyzQuat({t[0], t[1], t[2]}, quat);
+}
+
+/// Index of the object called `name` in `problem`; fails at `r` when there is none.
+int objectIndex(const Reader& r, const Problem& problem, const std::string& name) {
+  const int i = problem.objectIndex(name);
+  if (i < 0) r.fail("no object named '" + name + "' in the problem");
+  return i;
+}
+
+Arrangement readArrangement(const Reader& r, const Problem& problem) {
+  if (!r.node().is_object()) r.fail("expected an object of poses keyed by object name");
+  Arrangement a(problem.objects().size(), Pose::Identity());
+  for (auto it = r.node().begin(); it != r.node().end(); ++it) {
+    const Reader pose = r.child(it.key());
+    a[objectIndex(pose, problem, it.key())] = readPose(pose);
+  }
+  for (const Object& o : problem.objects())
+    if (!r.node().contains(o.name)) throw InputError(r.keyPath(o.name) + ": object has no pose");
+  return a;
+}
+
+JointPath readPath(const Reader& r, std::size_t dof) {
+  JointPath path;
+  for (const Reader& w : r.elements()) {
+    const std::vector<double> q = w.numbers(dof);
+    path.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), q.size()));
+  }
+  return path;
+}
+
+PlanStats readStats(const Reader& r) {
+  r.requireKeys({"solve_time", "simplify_time", "raw_length", "length", "nodes", "stability_checks",
+                 "motion_plans"});
+  PlanStats s;
+  s.solve_time = r.child("solve_time").number();
+  s.simplify_time = r.child("simplify_time").number();
+  s.raw_length = static_cast<int>(r.child("raw_length").count());
+  s.length = static_cast<int>(r.child("length").count());
+  s.nodes = static_cast<int>(r.child("nodes").count());
+  s.stability_checks = r.child("stability_checks").count();
+  s.motion_plans = r.child("motion_plans").count();
+  return s;
+}
+
+Plan readPlan(const Reader& r, const Problem& problem) {
+  r.requireKeys(
+      {"format", "problem", "solved", "seed", "joint_names", "stats", "arrangements", "steps"});
+  const std::string format = r.child("format").string();
+  if (format != kFormat)
+    r.child("format").fail("unsupported format '" + format + "' (expected " + kFormat + ")");
+  Plan plan;
+  plan.problem = r.child("problem").string();
+  plan.solved = r.child("solved").boolean();
+  plan.seed = r.child("seed").count();
+  const std::size_t dof = problem.robot().start.size();
+  const Reader names = r.child("joint_names");
+  for (const Reader& n : names.elements()) plan.joint_names.push_back(n.string());
+  if (plan.joint_names.size() != dof)
+    names.fail("expected " + std::to_string(dof) + " joint names, got " +
+               std::to_string(plan.joint_names.size()));
+  plan.stats = readStats(r.child("stats"));
+  for (const Reader& a : r.child("arrangements").elements())
+    plan.arrangements.push_back(readArrangement(a, problem));
+  for (const Reader& s : r.child("steps").elements()) {
+    s.requireKeys({"object", "grasp", "transit", "transfer"});
+    PlanStep step;
+    const Reader object = s.child("object");
+    step.object = objectIndex(object, problem, object.string());
+    step.grasp = readPose(s.child("grasp"));
+    step.transit = readPath(s.child("transit"), dof);
+    step.transfer = readPath(s.child("transfer"), dof);
+    plan.steps.push_back(std::move(step));
+  }
+  if (plan.arrangements.size() != plan.steps.size() + 1)
+    r.child("arrangements")
+        .fail("expected one more arrangement than steps (" + std::to_string(plan.steps.size()) +
+              " steps), got " + std::to_string(plan.arrangements.size()));
+  return plan;
+}
+
+}  // namespace
+
+std::string planToJson(const Plan& plan, const Problem& problem) {
+  const auto objectName = [&](int i) -> const std::string& {
+    if (i < 0 || i >= static_cast<int>(problem.objects().size()))
+      throw InputError("plan: steps: object index " + std::to_string(i) + " out of range");
+    return problem.objects()[i].name;
+  };
+  Json arrangements = Json::array();
+  for (const Arrangement& a : plan.arrangements) {
+    if (a.size() != problem.objects().size())
+      throw InputError("plan: arrangements: " + std::to_string(a.size()) + " poses for " +
+                       std::to_string(problem.objects().size()) + " objects");
+    Json poses = Json::object();
+    for (std::size_t i = 0; i < a.size(); ++i)
+      poses[objectName(static_cast<int>(i))] = poseJson(a[i]);
+    arrangements.push_back(std::move(poses));
+  }
+  Json steps = Json::array();
+  for (const PlanStep& s : plan.steps)
+    steps.push_back(Json{{"object", objectName(s.object)},
+                         {"grasp", poseJson(s.grasp)},
+                         {"transit", pathJson(s.transit)},
+                         {"transfer", pathJson(s.transfer)}});
+  const PlanStats& st = plan.stats;
+  const Json doc{{"format", kFormat},
+                 {"problem", plan.problem},
+                 {"solved", plan.solved},
+                 {"seed", plan.seed},
+                 {"joint_names", plan.joint_names},
+                 {"stats",
+                  {{"solve_time", st.solve_time},
+                   {"simplify_time", st.simplify_time},
+                   {"raw_length", st.raw_length},
+                   {"length", st.length},
+                   {"nodes", st.nodes},
+                   {"stability_checks", st.stability_checks},
+                   {"motion_plans", st.motion_plans}}},
+                 {"arrangements", std::move(arrangements)},
+                 {"steps", std::move(steps)}};
+  std::string out;
+  emit(doc, 0, out);
+  return out + "\n";
+}
+
+void savePlan(const Plan& plan, const Problem& problem, const std::string& path) {
+  writeFileAtomically(path, planToJson(plan, problem));
+}
+
+Plan parsePlan(const std::string& json, const std::string& file, const Problem& problem) {
+  Json doc;
+  try {
+    doc = Json::parse(json);
+  } catch (const Json::exception& e) {  // syntax errors, numbers out of range
+    throw InputError(file + ": (top level): malformed JSON: " + std::string(e.what()));
+  }
+  try {
+    return readPlan(Reader(doc, ""), problem);
+  } catch (const InputError& e) {
+    throw InputError(file + ": " + e.what());
+  }
+}
+
+Plan loadPlan(const std::string& path, const Problem& problem) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parsePlan(ss.str(), path, problem);
+}
+
+}  // namespace sast

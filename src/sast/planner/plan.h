@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sast/core/joints.h"
+#include "sast/core/pose.h"
+
+namespace sast {
+
+/// One pick-and-place move: TRANSIT to the pick configuration with an empty hand, then TRANSFER
+/// of `object` held at `grasp` to the place configuration.
+struct PlanStep {
+  int object = -1;                ///< index into Problem::objects()
+  Pose grasp = Pose::Identity();  ///< TCP pose in the object's frame, the same at pick and place
+  JointPath transit;   ///< from the previous step's last configuration (q_start) to the pick
+  JointPath transfer;  ///< from the pick configuration to the place configuration
+};
+
+/// What a planner run cost.
+struct PlanStats {
+  double solve_time = 0;     ///< s, search
+  double simplify_time = 0;  ///< s, simplification
+  int raw_length = 0;        ///< steps before simplification
+  int length = 0;            ///< steps after simplification
+  int nodes = 0;             ///< arrangement tree vertices
+  std::size_t stability_checks = 0;
+  std::size_t motion_plans = 0;
+};
+
+/// A rearrangement plan (docs/formats.md, plan file): arrangements[k] is the world before
+/// steps[k]; arrangements.size() == steps.size() + 1, the last one equals the goal.
+struct Plan {
+  std::string problem;  ///< the problem's name
+  bool solved = false;
+  std::uint64_t seed = 0;
+  std::vector<std::string> joint_names;  ///< the order of every JointVector's values
+  PlanStats stats;
+  std::vector<Arrangement> arrangements;
+  std::vector<PlanStep> steps;
+};
+
+}  // namespace sast
