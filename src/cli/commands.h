@@ -15,4 +15,7 @@ enum Status : int {
   kNoPlan = 3,     ///< no plan within the time limit
 };
 
+/// `sast generate FAMILY [--seed N] [-o FILE]`: writes a problem of the paper's Fig. 4.
+void addGenerate(CLI::App& app, int& status);
+
 }  // namespace sast::cli

@@ -7,11 +7,13 @@
 
 int main(int argc, char** argv) {
   using namespace sast::cli;
-  CLI::App app{"sast: Stable Arrangement Search Trees, object rearrangement planning with an "
-               "embedded physics simulator"};
+  CLI::App app{
+      "sast: Stable Arrangement Search Trees, object rearrangement planning with an "
+      "embedded physics simulator"};
   app.set_version_flag("--version", std::string("sast ") + SAST_VERSION);
   app.require_subcommand(1);
   int status = kOk;
+  addGenerate(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

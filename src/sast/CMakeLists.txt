@@ -2,3 +2,4 @@
 # One folder = one module; each adds its sources to the `sast` target.
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(problems)

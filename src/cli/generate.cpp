@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "sast/core/problem_io.h"
+#include "sast/problems/generators.h"
+
+namespace sast::cli {
+
+namespace {
+struct GenerateOptions {
+  std::string family;
+  std::uint64_t seed = 1;
+  std::string output;  ///< empty: stdout
+};
+}  // namespace
+
+void addGenerate(CLI::App& app, int& status) {
+  auto opts = std::make_shared<GenerateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "generate", "Write a randomised problem of the paper's families (Fig. 4) as YAML");
+  cmd->add_option("family", opts->family, "reverse, transform or rotate")->required();
+  cmd->add_option("--seed", opts->seed, "random seed; the same seed gives the same file")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", opts->output, "output file (default: stdout)");
+  cmd->callback([opts, &status] {
+    const Problem problem = generate(opts->family, opts->seed);
+    if (opts->output.empty()) {
+      std::cout << problemToYaml(problem);
+    } else {
+      saveProblem(problem, opts->output);
+    }
+    status = kOk;
+  });
+}
+
+}  // namespace sast::cli

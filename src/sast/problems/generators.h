@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The benchmark problem families of the paper's Fig. 4 (Reverse, Transform, Rotate), generated
+// from a seed. Layouts, ranges and which cube goes where: docs/problems.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sast/core/problem.h"
+
+namespace sast {
+
+/// The family names generate() accepts: "reverse", "transform", "rotate".
+const std::vector<std::string>& problemFamilies();
+
+/// Reverse: a stack of 6 cubes (c0 bottom .. c5 top) re-stacked in reverse order on the same
+/// base; the stack's x, y is random per seed.
+Problem generateReverse(std::uint64_t seed);
+
+/// Transform: a stack of 6 cubes into a 3-2-1 pyramid centred at the same place, on a table
+/// covered with random tiles (thin boxes) that leave the structure's footprint flat.
+Problem generateTransform(std::uint64_t seed);
+
+/// Rotate: a 3-2-1 pyramid along one diagonal of the xy plane into one along the crossing
+/// diagonal, sharing its centre, on a table covered with random bumps (spheres, cylinders).
+Problem generateRotate(std::uint64_t seed);
+
+/// The problem of `family` (one of problemFamilies()) for `seed`, named "FAMILY-seedN". The same
+/// family and seed give the same problem (and problemToYaml() text) on every platform with IEEE
+/// doubles. Throws InputError for an unknown family.
+Problem generate(const std::string& family, std::uint64_t seed);
+
+}  // namespace sast
