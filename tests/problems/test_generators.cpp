@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "sast/core/error.h"
+#include "sast/core/problem_io.h"
+#include "sast/problems/generators.h"
+
+namespace sast {
+namespace {
+
+constexpr int kSeeds = 20;
+constexpr double kCube = 0.05;
+
+Eigen::Vector2d xy(const Pose& p) { return p.translation().head<2>(); }
+
+/// Half extent along world x and y of a cube's shadow on the table.
+Eigen::Vector2d shadowHalf(const Pose& p) {
+  return p.linear().topLeftCorner<2, 2>().cwiseAbs() * Eigen::Vector2d::Constant(kCube / 2);
+}
+
+class EveryFamily : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryFamily, SameSeedSameTextDifferentSeedsDiffer) {
+  std::set<std::string> texts;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const std::string text = problemToYaml(generate(GetParam(), seed));
+    EXPECT_EQ(text, problemToYaml(generate(GetParam(), seed))) << "seed " << seed;
+    texts.insert(text);
+  }
+  EXPECT_EQ(texts.size(), static_cast<std::size_t>(kSeeds));
+}
+
+TEST_P(EveryFamily, RoundTripsThroughYaml) {
+  // Exact for every number but the quaternions, which the loader normalises (last-bit changes).
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const Problem p = generate(GetParam(), seed);
+    const Problem back = parseProblem(problemToYaml(p), "generated.yaml");
+    EXPECT_EQ(back.name(), p.name());
+    EXPECT_TRUE(approxEqual(back.start(), p.start(), 1e-15)) << "seed " << seed;
+    EXPECT_TRUE(approxEqual(back.goal(), p.goal(), 1e-15)) << "seed " << seed;
+    EXPECT_TRUE(back.workspace().min == p.workspace().min);
+    EXPECT_TRUE(back.workspace().max == p.workspace().max);
+    ASSERT_EQ(back.obstacles().size(), p.obstacles().size());
+    for (std::size_t i = 0; i < p.obstacles().size(); ++i) {
+      const Obstacle &a = back.obstacles()[i], &b = p.obstacles()[i];
+      EXPECT_EQ(a.name, b.name);
+      EXPECT_EQ(a.shape.type, b.shape.type);
+      EXPECT_TRUE(a.shape.size == b.shape.size) << a.name;
+      EXPECT_EQ(a.shape.radius, b.shape.radius) << a.name;
+      EXPECT_EQ(a.shape.length, b.shape.length) << a.name;
+      EXPECT_TRUE(approxEqual(a.pose, b.pose, 0.0)) << a.name;
+    }
+  }
+}
+
+TEST_P(EveryFamily, SixCubesInFrontOfAPandaInsideTheWorkspace) {
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const Problem p = generate(GetParam(), seed);
+    EXPECT_EQ(p.name(), GetParam() + "-seed" + std::to_string(seed));
+    EXPECT_EQ(p.robot().model, "panda");
+    EXPECT_EQ(p.robot().start, (std::vector<double>{0, -0.785, 0, -2.356, 0, 1.571, 0.785}));
+    EXPECT_TRUE(p.robot().base.isApprox(Pose::Identity()));
+    ASSERT_EQ(p.objects().size(), 6u);
+    for (std::size_t i = 0; i < 6; ++i) {
+      EXPECT_EQ(p.objects()[i].name, "c" + std::to_string(i));
+      EXPECT_EQ(p.objects()[i].shape.type, Shape::Type::Box);
+      EXPECT_TRUE(p.objects()[i].shape.size.isApprox(Eigen::Vector3d::Constant(kCube)));
+      EXPECT_DOUBLE_EQ(p.objects()[i].mass, 0.1);
+    }
+    // c0 is at the structure's centre in every family (stack base, pyramid bottom middle).
+    const Eigen::Vector2d centre = xy(p.start()[0]);
+    EXPECT_GE(centre.x(), 0.45);
+    EXPECT_LE(centre.x(), 0.60);
+    EXPECT_GE(centre.y(), -0.15);
+    EXPECT_LE(centre.y(), 0.15);
+    for (const Arrangement* a : {&p.start(), &p.goal()}) {
+      for (const Pose& pose : *a) {
+        const Eigen::Vector3d c = pose.translation();
+        EXPECT_TRUE((c.array() >= p.workspace().min.array()).all() &&
+                    (c.array() <= p.workspace().max.array()).all())
+            << "seed " << seed << " " << c.transpose();
+      }
+    }
+    ASSERT_FALSE(p.obstacles().empty());
+    EXPECT_EQ(p.obstacles()[0].name, "table");
+    const Obstacle& table = p.obstacles()[0];
+    EXPECT_NEAR(table.pose.translation().z() + table.shape.size.z() / 2, 0.0, 1e-12);
+    for (const Obstacle& o : p.obstacles()) {
+      if (o.name == "table") continue;
+      const Eigen::Vector2d c = xy(o.pose);
+      const Eigen::Vector2d half = o.shape.halfExtents().head<2>();
+      EXPECT_TRUE(((c - half).array() >= p.workspace().min.head<2>().array()).all() &&
+                  ((c + half).array() <= p.workspace().max.head<2>().array()).all())
+          << o.name << " of seed " << seed << " leaves the workspace";
+      // Each obstacle rests on the table top or is half buried in it (spheres).
+      const double bottom = o.pose.translation().z() - o.shape.halfExtents().z();
+      EXPECT_LE(bottom, 1e-12) << o.name;
+      EXPECT_GE(bottom, -o.shape.radius - 1e-12) << o.name;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Generators, EveryFamily, ::testing::ValuesIn(problemFamilies()),
+                         [](const auto& info) { return info.param; });
+
+TEST(Generators, UnknownFamilyIsAnInputError) {
+  try {
+    generate("shuffle", 1);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("shuffle"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Generators, SeedsAreDrawnPortably) {
+  // Pinned values: any change of RNG or distribution (for example std::uniform_real_distribution,
+  // whose output differs between standard libraries) changes them.
+  const Pose c0 = generateReverse(1).start()[0];
+  EXPECT_DOUBLE_EQ(c0.translation().x(), 0.47008149660187992);
+  EXPECT_DOUBLE_EQ(c0.translation().y(), -0.10907788909014082);
+  EXPECT_EQ(generateTransform(1).obstacles().size(), 6 + 1u);
+  EXPECT_EQ(generateRotate(1).obstacles().size(), 14 + 1u);
+}
+
+TEST(Generators, ReverseReversesTheStackInPlace) {
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const Problem p = generateReverse(seed);
+    EXPECT_EQ(p.obstacles().size(), 1u);  // the table only
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_TRUE(xy(p.start()[k]).isApprox(xy(p.start()[0])));
+      EXPECT_TRUE(xy(p.goal()[k]).isApprox(xy(p.start()[0])));
+      EXPECT_NEAR(p.start()[k].translation().z(), 0.025 + 0.05 * k, 1e-12);
+      EXPECT_NEAR(p.goal()[k].translation().z(), 0.025 + 0.05 * (5 - k), 1e-12);
+      EXPECT_TRUE(p.start()[k].linear().isIdentity(0.0));
+      EXPECT_TRUE(p.goal()[k].linear().isIdentity(0.0));
+    }
+  }
+}
+
+/// Checks a 3-2-1 pyramid of cubes 0-2 (bottom), 3-4 (middle), 5 (top) with its row along
+/// `row`, centred on `centre`, and returns nothing; failures name `what`.
+void expectPyramid(const Arrangement& a, const Eigen::Vector2d& centre, const Eigen::Vector2d& row,
+                   const std::string& what) {
+  const double z[6] = {0.025, 0.025, 0.025, 0.075, 0.075, 0.125};
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(a[i].translation().z(), z[i], 1e-12) << what << " c" << i;
+    // Every cube lies on the row's vertical plane through the centre.
+    const Eigen::Vector2d d = xy(a[i]) - centre;
+    EXPECT_NEAR(d.x() * row.y() - d.y() * row.x(), 0.0, 1e-12) << what << " c" << i;
+  }
+  EXPECT_TRUE(xy(a[0]).isApprox(centre, 1e-12)) << what;
+  EXPECT_TRUE(xy(a[5]).isApprox(centre, 1e-12)) << what;
+  // Neighbours in a row leave a 2-5 mm gap (face to face along the row).
+  for (auto [i, j] : {std::pair{1, 0}, {0, 2}, {3, 4}}) {
+    const double along = (xy(a[j]) - xy(a[i])).dot(row);
+    EXPECT_GT(along - kCube, 0.002) << what << " c" << i << "-c" << j;
+    EXPECT_LT(along - kCube, 0.005) << what << " c" << i << "-c" << j;
+  }
+  // Each upper cube sits midway between the two below it.
+  EXPECT_TRUE(xy(a[3]).isApprox((xy(a[1]) + xy(a[0])) / 2, 1e-12)) << what;
+  EXPECT_TRUE(xy(a[4]).isApprox((xy(a[0]) + xy(a[2])) / 2, 1e-12)) << what;
+  EXPECT_TRUE(xy(a[5]).isApprox((xy(a[3]) + xy(a[4])) / 2, 1e-12)) << what;
+}
+
+/// True when the cube shadows of start and goal and the xy box [lo, hi] do not overlap.
+bool clearOfCubes(const Problem& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  for (const Arrangement* a : {&p.start(), &p.goal()}) {
+    for (const Pose& cube : *a) {
+      const Eigen::Vector2d c = xy(cube), h = shadowHalf(cube);
+      const bool apart =
+          (lo.array() >= (c + h).array()).any() || (hi.array() <= (c - h).array()).any();
+      if (!apart) return false;
+    }
+  }
+  return true;
+}
+
+TEST(Generators, TransformBuildsAPyramidAmongTiles) {
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const Problem p = generateTransform(seed);
+    const Eigen::Vector2d centre = xy(p.start()[0]);
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_TRUE(xy(p.start()[k]).isApprox(centre));
+      EXPECT_NEAR(p.start()[k].translation().z(), 0.025 + 0.05 * k, 1e-12);
+    }
+    expectPyramid(p.goal(), centre, Eigen::Vector2d::UnitY(), "seed " + std::to_string(seed));
+    ASSERT_GE(p.obstacles().size(), 4u) << "seed " << seed << ": too few tiles";
+    std::set<double> heights;
+    for (std::size_t i = 1; i < p.obstacles().size(); ++i) {
+      const Obstacle& tile = p.obstacles()[i];
+      EXPECT_EQ(tile.name, "tile" + std::to_string(i - 1));
+      ASSERT_EQ(tile.shape.type, Shape::Type::Box);
+      EXPECT_LE(tile.shape.size.z(), 0.025);
+      heights.insert(tile.shape.size.z());
+      const Eigen::Vector2d c = xy(tile.pose), h = tile.shape.size.head<2>() / 2;
+      EXPECT_TRUE(clearOfCubes(p, c - h, c + h)) << tile.name << " of seed " << seed;
+    }
+    EXPECT_EQ(heights.size(), p.obstacles().size() - 1) << "tile heights are random";
+  }
+}
+
+TEST(Generators, RotateTurnsADiagonalPyramidAmongBumps) {
+  const double s = std::sqrt(0.5);
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const Problem p = generateRotate(seed);
+    const Eigen::Vector2d centre = xy(p.start()[0]);
+    const std::string what = "seed " + std::to_string(seed);
+    expectPyramid(p.start(), centre, {s, s}, what + " start");
+    expectPyramid(p.goal(), centre, {-s, s}, what + " goal");
+    for (const Arrangement* a : {&p.start(), &p.goal()})
+      for (const Pose& cube : *a)
+        EXPECT_NEAR(rotationAngle(cube, Pose::Identity()), M_PI / 4, 1e-12) << what;
+    ASSERT_GE(p.obstacles().size(), 6u) << what << ": too few bumps";
+    int spheres = 0;
+    for (std::size_t i = 1; i < p.obstacles().size(); ++i) {
+      const Obstacle& bump = p.obstacles()[i];
+      EXPECT_EQ(bump.name, "bump" + std::to_string(i - 1));
+      ASSERT_NE(bump.shape.type, Shape::Type::Box);
+      spheres += bump.shape.type == Shape::Type::Sphere;
+      // No bump under a cube: its centre is farther than its radius from every cube's square.
+      for (const Arrangement* a : {&p.start(), &p.goal()}) {
+        for (const Pose& cube : *a) {
+          const Eigen::Vector3d local = cube.inverse() * bump.pose.translation();
+          const Eigen::Vector2d outside =
+              (local.head<2>().cwiseAbs().array() - kCube / 2).cwiseMax(0.0).matrix();
+          EXPECT_GT(outside.norm(), bump.shape.radius) << bump.name << " of " << what;
+        }
+      }
+    }
+    EXPECT_GT(spheres, 0) << what;
+    EXPECT_LT(spheres, static_cast<int>(p.obstacles().size()) - 1) << what << ": no cylinders";
+  }
+}
+
+}  // namespace
+}  // namespace sast
