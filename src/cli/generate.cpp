@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <cerrno>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -14,6 +16,19 @@ struct GenerateOptions {
   std::uint64_t seed = 1;
   std::string output;  ///< empty: stdout
 };
+
+/// Empty when `text` is a valid seed, else why not. CLI11 alone would wrap "-1" around to
+/// 2^64 - 1 and saturate overflowing values, so seeds are checked as plain digits here.
+std::string seedError(const std::string& text) {
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  if (digits) {
+    errno = 0;
+    std::strtoull(text.c_str(), nullptr, 10);
+    if (errno == 0) return "";
+  }
+  return "'" + text + "' is not an integer in [0, 2^64 - 1]";
+}
+
 }  // namespace
 
 void addGenerate(CLI::App& app, int& status) {
@@ -22,7 +37,8 @@ void addGenerate(CLI::App& app, int& status) {
       "generate", "Write a randomised problem of the paper's families (Fig. 4) as YAML");
   cmd->add_option("family", opts->family, "reverse, transform or rotate")->required();
   cmd->add_option("--seed", opts->seed, "random seed; the same seed gives the same file")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Validator(seedError, "UINT"));
   cmd->add_option("-o,--output", opts->output, "output file (default: stdout)");
   cmd->callback([opts, &status] {
     const Problem problem = generate(opts->family, opts->seed);

@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: BSD-3-Clause
-sast_test(test_problems test_generators.cpp)
+sast_test(test_problems test_generators.cpp test_generate_cli.cpp)
