@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <dart/dynamics/SmartPointer.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sast/core/pose.h"
+#include "sast/core/problem.h"
+
+namespace sast {
+
+/// Joint values of the arm, one per arm joint, in jointNames() order (radians or metres).
+using JointVector = Eigen::VectorXd;
+
+/// A primitive collision shape of a robot link, posed in the world.
+struct LinkShape {
+  enum Kind { Box, Sphere, Cylinder, Capsule };
+  std::string link;                                ///< name of the body node it belongs to
+  Kind kind = Box;                                 ///< primitive type
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< Box: full extents (mesh: its bounding box)
+  double radius = 0.0;                             ///< Sphere, Cylinder, Capsule
+  double length = 0.0;  ///< Cylinder: extent along local z; Capsule: length of the cylindrical part
+  Pose pose = Pose::Identity();  ///< centre of the shape in the world
+};
+
+/// Tuning of the inverse kinematics and the grasp sets; the defaults suit the paper's scenes.
+struct RobotParams {
+  /// Panda: number of values of the redundancy parameter q7 tried per IK query (stratified
+  /// over its joint range in a random order, each giving up to 8 closed-form branches).
+  int panda_q7_samples = 24;
+  /// URDF arms: random restarts of the damped-least-squares solver per IK query.
+  int ik_restarts = 40;
+  /// URDF arms: damped-least-squares iterations per restart.
+  int ik_iterations = 150;
+  /// A solution is kept when its TCP is within this distance (m) and angle (rad) of the target.
+  double ik_tolerance = 1e-7;
+  /// Two solutions closer than this (max joint difference) count as one.
+  double ik_distinct = 1e-3;
+  /// Free space (m) kept between each open finger and the object: an object is graspable across
+  /// a width w when w + 2 * grasp_clearance <= gripper().max_opening.
+  double grasp_clearance = 0.002;
+  /// Cylinders: yaw angles (top-down) and angles around the axis (side grasps) per full turn.
+  int cylinder_grasp_angles = 8;
+};
+
+/// Arm kinematics + collision geometry. Built-in Panda (RobotSpec.model == "panda") or any URDF
+/// arm. Copyable: a copy owns an independent DART skeleton (one per thread).
+///
+/// The TCP frame: z is the approach direction (out of the palm, between the fingers), y the
+/// fingers' closing direction. A grasp is the TCP pose in the object's frame.
+class Robot {
+ public:
+  /// Builds the robot; throws InputError for a bad URDF file, unknown joint or link.
+  explicit Robot(const RobotSpec& spec, RobotParams params = {});
+  Robot(const Robot& other);
+  Robot& operator=(const Robot& other);
+  Robot(Robot&&) noexcept;
+  Robot& operator=(Robot&&) noexcept;
+  ~Robot();
+
+  /// Number of arm joints.
+  std::size_t dof() const { return joint_names_.size(); }
+  /// Names of the arm joints, in JointVector order.
+  const std::vector<std::string>& jointNames() const { return joint_names_; }
+  /// Lower joint limits (continuous URDF joints: -pi).
+  const JointVector& lowerLimits() const { return lower_; }
+  /// Upper joint limits (continuous URDF joints: +pi).
+  const JointVector& upperLimits() const { return upper_; }
+  /// True when q has dof() finite values, each within its limits widened by tol.
+  bool withinLimits(const JointVector& q, double tol = 1e-9) const;
+  /// The robot's base pose in the world.
+  const Pose& basePose() const { return spec_.base; }
+  /// The parameters the robot was built with.
+  const RobotParams& params() const { return params_; }
+
+  /// Forward kinematics: the TCP pose in the world frame (base included). Sets the skeleton to q.
+  Pose tcpPose(const JointVector& q);
+
+  /// IK: up to max_solutions distinct solutions within limits, each verified by forward
+  /// kinematics (Panda: closed form with q7 as redundancy parameter; URDF: damped least squares
+  /// with random restarts). Empty when the pose is unreachable; never throws for a valid pose.
+  std::vector<JointVector> inverseKinematics(const Pose& tcp_world, std::mt19937_64& rng,
+                                             int max_solutions = 8);
+
+  /// The gripper: max opening and finger depth.
+  const GripperSpec& gripper() const { return gripper_; }
+
+  /// Parallel-jaw grasps of a shape: TCP poses in the object's frame (box: top-down and side
+  /// grasps on each face pair that fits; cylinder: the equivalent set; sphere: as its cube).
+  std::vector<Pose> grasps(const Shape& shape) const;
+
+  /// The DART skeleton (collision shapes on its body nodes), positioned at the last q set.
+  dart::dynamics::SkeletonPtr skeleton() const { return skel_; }
+  /// Sets the arm joints of the skeleton (other joints, such as fingers, stay fixed).
+  void setPositions(const JointVector& q);
+  /// Body node whose frame the held object is attached to (the TCP's parent link).
+  dart::dynamics::BodyNode* tcpBody() const { return tcp_body_; }
+  /// The TCP relative to tcpBody().
+  const Pose& tcpOffset() const { return tcp_offset_; }
+
+  /// Collision primitives of every link at configuration q (for the viewer).
+  std::vector<LinkShape> linkShapes(const JointVector& q);
+
+ private:
+  void bindSkeleton();
+  std::vector<JointVector> pandaIk(const Pose& tcp_world, std::mt19937_64& rng, int max_solutions);
+  std::vector<JointVector> numericIk(const Pose& tcp_world, std::mt19937_64& rng,
+                                     int max_solutions);
+
+  RobotSpec spec_;
+  RobotParams params_;
+  GripperSpec gripper_;
+  bool panda_ = false;
+  dart::dynamics::SkeletonPtr skel_;
+  std::vector<std::string> joint_names_;
+  std::vector<std::size_t> dof_indices_;  ///< skeleton DOF index of each arm joint
+  JointVector lower_, upper_;
+  std::string tcp_link_;
+  dart::dynamics::BodyNode* tcp_body_ = nullptr;
+  Pose tcp_offset_ = Pose::Identity();
+};
+
+}  // namespace sast
