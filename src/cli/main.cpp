@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int status = kOk;
   addGenerate(app, status);
+  addView(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
