@@ -17,7 +17,7 @@ enum Status : int {
 
 /// `sast generate FAMILY [--seed N] [-o FILE]`: writes a problem of the paper's Fig. 4.
 void addGenerate(CLI::App& app, int& status);
-/// `sast view PROBLEM -o FILE.html`: the HTML replay.
+/// `sast view PROBLEM [PLAN] -o FILE.html`: the HTML replay.
 void addView(CLI::App& app, int& status);
 
 }  // namespace sast::cli

@@ -1,21 +1,35 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `sast view PROBLEM -o FILE.html`: writes the self-contained HTML replay.
+// `sast view PROBLEM [PLAN] -o FILE.html`: writes the self-contained HTML replay.
 #include <iostream>
+#include <optional>
 
 #include "cli/commands.h"
 #include "sast/core/problem_io.h"
 #include "sast/io/html_view.h"
+#include "sast/io/plan_io.h"
 
 namespace sast::cli {
 
 void addView(CLI::App& app, int& status) {
-  auto* cmd = app.add_subcommand("view", "Write a self-contained 3D replay (HTML) of a problem");
-  auto problem = std::make_shared<std::string>();
+  auto* cmd = app.add_subcommand(
+      "view",
+      "Write a self-contained 3D replay (HTML) of a plan, or of a problem's start and goal");
+  auto problem_path = std::make_shared<std::string>();
+  auto plan_path = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
-  cmd->add_option("PROBLEM", *problem, "problem file (YAML)")->required();
+  auto params = std::make_shared<HtmlViewParams>();
+  cmd->add_option("PROBLEM", *problem_path, "problem file (YAML)")->required();
+  cmd->add_option("PLAN", *plan_path, "plan file (JSON); without it: start and goal only");
   cmd->add_option("-o,--output", *output, "HTML file to write")->required();
-  cmd->callback([problem, output, &status] {
-    saveHtmlView(loadProblem(*problem), *output);
+  cmd->add_option("--max-joint-step", params->max_joint_step,
+                  "largest joint motion (rad) between two frames of the animation")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->callback([=, &status] {
+    const Problem problem = loadProblem(*problem_path);
+    std::optional<Plan> plan;
+    if (!plan_path->empty()) plan = loadPlan(*plan_path, problem);
+    saveHtmlView(problem, plan ? &*plan : nullptr, *output, *params);
     std::cerr << "wrote " << *output << "\n";
     status = kOk;
   });

@@ -8,10 +8,13 @@ if(NOT CHROMIUM_EXECUTABLE OR NOT EXISTS ${PROJECT_SOURCE_DIR}/web/node_modules/
   message(FATAL_ERROR "the browser tests need /usr/bin/chromium and web/node_modules/playwright-core: "
                       "run scripts/deps")
 endif()
+set(SAST_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 function(sast_browser_test name)
   add_test(NAME ${name}
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs
       --sast $<TARGET_FILE:sast_cli> --web ${PROJECT_SOURCE_DIR}/web
       --out ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
 endfunction()
-sast_browser_test(view_browser_problem --problem ${PROJECT_SOURCE_DIR}/tests/data/two_cubes.yaml)
+sast_browser_test(view_browser_problem --problem ${SAST_TEST_DATA_DIR}/two_cubes.yaml)
+sast_browser_test(view_browser_plan --problem ${SAST_TEST_DATA_DIR}/two_cubes.yaml
+                                    --plan ${SAST_TEST_DATA_DIR}/two_cubes_plan.json)

@@ -8,8 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "sast/core/error.h"
 #include "sast/core/problem_io.h"
 #include "sast/io/html_view.h"
+#include "sast/io/plan_io.h"
+#include "sast/robot/robot.h"
 
 namespace sast {
 namespace {
@@ -18,6 +21,30 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 Problem twoCubes() { return loadProblem(std::string(SAST_TEST_DATA) + "/two_cubes.yaml"); }
+
+/// A hand-made plan for two_cubes.yaml (c0 aside, can to the centre, c0 onto it): Panda IK
+/// solutions above, at and over each pick and place pose, joined by straight joint-space lines.
+/// It shows the motions; it was not checked for collisions.
+Plan twoCubesPlan(const Problem& problem) {
+  return loadPlan(std::string(SAST_TEST_DATA) + "/two_cubes_plan.json", problem);
+}
+
+Pose poseOf(const json& j) {
+  const std::vector<double> v = j;
+  return poseFromXyzQuat(Eigen::Vector3d(v[0], v[1], v[2]),
+                         Eigen::Quaterniond(v[6], v[3], v[4], v[5]));
+}
+
+/// Expects the flattened link poses of a frame to be the robot's link shapes at q.
+void expectLinksAt(const json& frame, Robot& robot, const JointVector& q) {
+  const std::vector<LinkShape> shapes = robot.linkShapes(q);
+  ASSERT_EQ(frame["links"].size(), 7 * shapes.size());
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    json pose = json::array();
+    for (std::size_t k = 0; k < 7; ++k) pose.push_back(frame["links"][7 * i + k]);
+    EXPECT_TRUE(approxEqual(poseOf(pose), shapes[i].pose, 1e-4)) << shapes[i].link;
+  }
+}
 
 /// The scene JSON embedded in a page.
 json embeddedScene(const std::string& html) {
@@ -30,10 +57,7 @@ json embeddedScene(const std::string& html) {
 
 void expectPose(const json& j, const Pose& p) {
   ASSERT_EQ(j.size(), 7u);
-  const std::vector<double> v = j;
-  const Pose back = poseFromXyzQuat(Eigen::Vector3d(v[0], v[1], v[2]),
-                                    Eigen::Quaterniond(v[6], v[3], v[4], v[5]));
-  EXPECT_TRUE(approxEqual(back, p, 1e-4)) << j.dump();
+  EXPECT_TRUE(approxEqual(poseOf(j), p, 1e-4)) << j.dump();
 }
 
 TEST(HtmlView, ProblemSceneHoldsShapesPosesAndStartGoalFrames) {
@@ -61,6 +85,93 @@ TEST(HtmlView, ProblemSceneHoldsShapesPosesAndStartGoalFrames) {
   EXPECT_EQ(scene["frames"][0]["phase"], "start");
   EXPECT_EQ(scene["frames"][1]["arrangement"], 1);
   EXPECT_EQ(scene["frames"][1]["step"], -1);
+  // The robot stands at q_start in both frames, its primitives named after their links.
+  Robot robot(problem.robot());
+  const JointVector q_start = Eigen::Map<const Eigen::VectorXd>(problem.robot().start.data(), 7);
+  ASSERT_EQ(scene["robot"]["links"].size(), robot.linkShapes(q_start).size());
+  EXPECT_EQ(scene["robot"]["links"][0]["link"], robot.linkShapes(q_start)[0].link);
+  expectLinksAt(scene["frames"][0], robot, q_start);
+  expectLinksAt(scene["frames"][1], robot, q_start);
+  EXPECT_FALSE(scene["frames"][0].contains("held"));
+}
+
+TEST(HtmlView, PlanFramesFollowTheMotionsWithTheHeldObjectInTheHand) {
+  const Problem problem = twoCubes();
+  const Plan plan = twoCubesPlan(problem);
+  HtmlViewParams params;
+  params.max_joint_step = 0.05;
+  const json scene = json::parse(sceneJson(problem, &plan, params));
+  Robot robot(problem.robot());
+
+  ASSERT_EQ(scene["arrangements"].size(), 4u);
+  expectPose(scene["arrangements"][1][0], plan.arrangements[1][0]);
+  EXPECT_EQ(scene["plan"]["solved"], true);
+  EXPECT_EQ(scene["plan"]["stats"]["nodes"], 4);
+  const json& steps = scene["plan"]["steps"];
+  ASSERT_EQ(steps.size(), 3u);
+  const json& frames = scene["frames"];
+  EXPECT_EQ(frames.front()["phase"], "start");
+  EXPECT_EQ(frames.back()["phase"], "goal");
+  EXPECT_EQ(frames.back()["arrangement"], 3);
+
+  // Frame count: each segment split into ceil(largest joint move / max_joint_step) frames.
+  std::size_t expected = 2;
+  JointVector last = plan.steps[0].transit.front();
+  for (const PlanStep& step : plan.steps) {
+    for (const JointPath* path : {&step.transit, &step.transfer}) {
+      for (const JointVector& q : *path) {
+        expected += std::ceil((q - last).cwiseAbs().maxCoeff() / params.max_joint_step);
+        last = q;
+      }
+    }
+  }
+  EXPECT_EQ(frames.size(), expected);
+  EXPECT_GT(expected, 50u);
+
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const PlanStep& step = plan.steps[k];
+    EXPECT_EQ(steps[k]["object"], step.object);
+    const std::size_t pick = steps[k]["transfer_frame"].get<std::size_t>() - 1;
+    // The last TRANSIT frame is at the pick configuration, empty-handed, in arrangement k.
+    EXPECT_EQ(frames[pick]["phase"], "transit");
+    EXPECT_EQ(frames[pick]["arrangement"], k);
+    EXPECT_FALSE(frames[pick].contains("held"));
+    expectLinksAt(frames[pick], robot, step.transit.back());
+    // Every TRANSFER frame holds the object at TCP * grasp^-1; the last one at the place pose.
+    std::size_t f = pick + 1;
+    for (; f < frames.size() && frames[f]["phase"] == "transfer"; ++f) {
+      ASSERT_TRUE(frames[f].contains("held"));
+      EXPECT_EQ(frames[f]["step"], k);
+    }
+    const json& place = frames[f - 1];
+    expectLinksAt(place, robot, step.transfer.back());
+    expectPose(place["held"], robot.tcpPose(step.transfer.back()) * step.grasp.inverse());
+    EXPECT_LT(se3Distance(poseOf(place["held"]), plan.arrangements[k + 1][step.object]), 1e-4);
+    // The first TRANSFER frame has the object still close to where it was picked.
+    const Pose first = poseOf(frames[pick + 1]["held"]);
+    EXPECT_LT((first.translation() - plan.arrangements[k][step.object].translation()).norm(), 0.06);
+  }
+
+  // Finer sampling, more frames.
+  params.max_joint_step = 0.01;
+  EXPECT_GT(json::parse(sceneJson(problem, &plan, params))["frames"].size(), 4 * frames.size());
+}
+
+TEST(HtmlView, APlanThatDoesNotFitTheProblemIsAnInputError) {
+  const Problem problem = twoCubes();
+  Plan plan = twoCubesPlan(problem);
+  Plan bad = plan;
+  bad.steps[1].object = 2;
+  EXPECT_THROW(sceneJson(problem, &bad), InputError);
+  bad = plan;
+  bad.steps[2].transfer[1].resize(6);
+  EXPECT_THROW(sceneJson(problem, &bad), InputError);
+  bad = plan;
+  bad.arrangements.pop_back();
+  EXPECT_THROW(sceneJson(problem, &bad), InputError);
+  HtmlViewParams params;
+  params.max_joint_step = 0;
+  EXPECT_THROW(sceneJson(problem, &plan, params), InputError);
 }
 
 TEST(HtmlView, PageEmbedsSceneAndViewerAndNamesCannotCloseTheScript) {
@@ -112,6 +223,13 @@ TEST_F(ViewCli, WritesTheReplay) {
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_EQ(embeddedScene(text.str())["problem"], "two-cubes");
+  EXPECT_EQ(runSast("view " + std::string(SAST_TEST_DATA) + "/two_cubes.yaml " +
+                    std::string(SAST_TEST_DATA) + "/two_cubes_plan.json -o " + out.string()),
+            0);
+  std::ifstream again(out);
+  std::stringstream plan_text;
+  plan_text << again.rdbuf();
+  EXPECT_EQ(embeddedScene(plan_text.str())["plan"]["steps"].size(), 3u);
 }
 
 TEST_F(ViewCli, BadInputIsStatusTwoAndLeavesNoFile) {
@@ -126,6 +244,9 @@ TEST_F(ViewCli, BadInputIsStatusTwoAndLeavesNoFile) {
                     (dir_ / "no" / "such" / "dir.html").string()),
             2);
   EXPECT_EQ(runSast("view " + std::string(SAST_TEST_DATA) + "/two_cubes.yaml"), 2);  // no -o
+  EXPECT_EQ(runSast("view " + std::string(SAST_TEST_DATA) + "/two_cubes.yaml " + bad.string() +
+                    " -o " + out.string()),
+            2);  // a plan file that is not JSON
   // Nothing was written: only bad.yaml is in the directory (no partial or temporary file).
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }

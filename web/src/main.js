@@ -163,7 +163,7 @@ class Viewer {
 
   fitCamera() {
     const box = new THREE.Box3();
-    for (const arrangement of [this.data.start, this.data.goal]) {
+    for (const arrangement of this.data.arrangements) {
       for (const p of arrangement) box.expandByPoint(new THREE.Vector3(p[0], p[1], p[2]));
     }
     this.applyFrame(0, 0);
@@ -172,7 +172,9 @@ class Viewer {
     const radius = Math.max(0.4, box.getSize(new THREE.Vector3()).length() / 2);
     const direction = new THREE.Vector3(1.0, -0.85, 0.65).normalize();
     this.controls.target.copy(centre);
-    this.camera.position.copy(centre).addScaledVector(direction, radius * 2.4);
+    // Far enough for the bounding sphere to fit the vertical field of view, with a margin.
+    const distance = 1.1 * radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2));
+    this.camera.position.copy(centre).addScaledVector(direction, distance);
     this.camera.near = radius / 50;
     this.camera.far = radius * 50;
     this.camera.updateProjectionMatrix();

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sast/io/html_view.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "sast/core/error.h"
 #include "sast/core/problem_io.h"
+#include "sast/robot/robot.h"
 
 namespace sast {
 namespace detail {
@@ -51,8 +54,112 @@ json arrangementJson(const Arrangement& a) {
   return j;
 }
 
-json frameJson(int arrangement, int step, const char* phase) {
-  return {{"arrangement", arrangement}, {"step", step}, {"phase", phase}};
+json linkShapeJson(const LinkShape& s) {
+  switch (s.kind) {
+    case LinkShape::Box:
+      return {{"type", "box"}, {"size", {s.size.x(), s.size.y(), s.size.z()}}};
+    case LinkShape::Sphere:
+      return {{"type", "sphere"}, {"radius", s.radius}};
+    case LinkShape::Cylinder:
+      return {{"type", "cylinder"}, {"radius", s.radius}, {"length", s.length}};
+    case LinkShape::Capsule:
+      return {{"type", "capsule"}, {"radius", s.radius}, {"length", s.length}};
+  }
+  return nullptr;
+}
+
+json statsJson(const PlanStats& s) {
+  return {{"solve_time", s.solve_time},
+          {"simplify_time", s.simplify_time},
+          {"raw_length", s.raw_length},
+          {"length", s.length},
+          {"nodes", s.nodes},
+          {"stability_checks", s.stability_checks},
+          {"motion_plans", s.motion_plans}};
+}
+
+/// The robot's collision primitives (their order is that of every frame's link poses).
+json robotJson(Robot& robot, const JointVector& q) {
+  json links = json::array();
+  for (const LinkShape& s : robot.linkShapes(q)) {
+    links.push_back({{"link", s.link}, {"shape", linkShapeJson(s)}});
+  }
+  return {{"links", links}};
+}
+
+/// Builds the frames: the robot's link poses per configuration, the held object's pose.
+class FrameWriter {
+ public:
+  FrameWriter(Robot& robot, json& frames) : robot_(robot), frames_(frames) {}
+
+  /// Appends one frame at configuration q; `held` is the grasp of the held object, if any.
+  void add(int arrangement, int step, const char* phase, const JointVector& q,
+           const Pose* grasp = nullptr) {
+    json flat = json::array();
+    for (const LinkShape& s : robot_.linkShapes(q)) {
+      for (const auto& v : poseJson(s.pose)) flat.push_back(v);
+    }
+    json frame = {{"arrangement", arrangement}, {"step", step}, {"phase", phase}, {"links", flat}};
+    if (grasp) frame["held"] = poseJson(robot_.tcpPose(q) * grasp->inverse());
+    frames_.push_back(std::move(frame));
+    last_ = q;
+  }
+
+  /// Appends the frames of a motion from the last frame's configuration along `path`, split so
+  /// that no joint moves more than max_step between frames (a waypoint equal to the previous
+  /// configuration adds no frame).
+  void addPath(int arrangement, int step, const char* phase, const JointPath& path, double max_step,
+               const Pose* grasp = nullptr) {
+    for (const JointVector& q : path) {
+      const JointVector from = last_;
+      const int pieces = static_cast<int>(std::ceil((q - from).cwiseAbs().maxCoeff() / max_step));
+      for (int i = 1; i <= pieces; ++i) {
+        add(arrangement, step, phase, from + (q - from) * (double(i) / pieces), grasp);
+      }
+    }
+  }
+
+  std::size_t size() const { return frames_.size(); }
+  const JointVector& last() const { return last_; }
+
+ private:
+  Robot& robot_;
+  json& frames_;
+  JointVector last_;
+};
+
+JointVector toJointVector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+/// Throws InputError unless `plan` fits `problem` and `robot`.
+void checkPlan(const Plan& plan, const Problem& problem, const Robot& robot) {
+  const auto fail = [&](const std::string& key, const std::string& what) {
+    throw InputError("plan '" + plan.problem + "': " + key + ": " + what);
+  };
+  if (plan.arrangements.size() != plan.steps.size() + 1) {
+    fail("arrangements", "expected one more arrangement than steps");
+  }
+  for (std::size_t k = 0; k < plan.arrangements.size(); ++k) {
+    if (plan.arrangements[k].size() != problem.objects().size()) {
+      fail("arrangements[" + std::to_string(k) + "]", "expected one pose per object");
+    }
+  }
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const PlanStep& step = plan.steps[k];
+    const std::string key = "steps[" + std::to_string(k) + "]";
+    if (step.object < 0 || step.object >= int(problem.objects().size())) {
+      fail(key + ".object", "no such object");
+    }
+    for (const JointPath* path : {&step.transit, &step.transfer}) {
+      for (const JointVector& q : *path) {
+        if (q.size() != int(robot.dof()) || !q.allFinite()) {
+          fail(key + (path == &step.transit ? ".transit" : ".transfer"),
+               "expected " + std::to_string(robot.dof()) + " finite joint values");
+        }
+      }
+    }
+  }
 }
 
 /// Escapes text for an HTML element's content.
@@ -78,7 +185,8 @@ std::string htmlEscape(const std::string& s) {
 
 }  // namespace
 
-std::string sceneJson(const Problem& problem) {
+std::string sceneJson(const Problem& problem, const Plan* plan, const HtmlViewParams& params) {
+  if (!(params.max_joint_step > 0)) throw InputError("max_joint_step: must be positive");
   json scene = {{"format", "sast-view/1"}, {"problem", problem.name()}};
   json& obstacles = scene["obstacles"] = json::array();
   for (const Obstacle& o : problem.obstacles()) {
@@ -91,18 +199,51 @@ std::string sceneJson(const Problem& problem) {
   }
   scene["start"] = arrangementJson(problem.start());
   scene["goal"] = arrangementJson(problem.goal());
-  scene["robot"] = nullptr;
-  scene["plan"] = nullptr;
-  scene["arrangements"] = {scene["start"], scene["goal"]};
-  scene["frames"] = {frameJson(0, -1, "start"), frameJson(1, -1, "goal")};
+
+  Robot robot(problem.robot());
+  const JointVector q_start = toJointVector(problem.robot().start);
+  if (q_start.size() != int(robot.dof())) {
+    throw InputError("robot.start: expected " + std::to_string(robot.dof()) + " joint values");
+  }
+  scene["robot"] = robotJson(robot, q_start);
+  scene["frames"] = json::array();
+  FrameWriter frames(robot, scene["frames"]);
+  frames.add(0, -1, "start", q_start);
+  if (!plan) {
+    scene["plan"] = nullptr;
+    scene["arrangements"] = {scene["start"], scene["goal"]};
+    frames.add(1, -1, "goal", q_start);
+    return scene.dump();
+  }
+
+  checkPlan(*plan, problem, robot);
+  json& arrangements = scene["arrangements"] = json::array();
+  for (const Arrangement& a : plan->arrangements) arrangements.push_back(arrangementJson(a));
+  json steps = json::array();
+  for (std::size_t k = 0; k < plan->steps.size(); ++k) {
+    const PlanStep& step = plan->steps[k];
+    const int s = static_cast<int>(k);
+    const std::size_t first = frames.size();
+    frames.addPath(s, s, "transit", step.transit, params.max_joint_step);
+    const std::size_t transfer = frames.size();
+    frames.addPath(s, s, "transfer", step.transfer, params.max_joint_step, &step.grasp);
+    steps.push_back({{"object", step.object},
+                     {"frame", std::min(first, frames.size() - 1)},
+                     {"transfer_frame", std::min(transfer, frames.size() - 1)}});
+  }
+  frames.add(static_cast<int>(plan->steps.size()), -1, "goal", frames.last());
+  scene["plan"] = {{"solved", plan->solved},
+                   {"seed", plan->seed},
+                   {"stats", statsJson(plan->stats)},
+                   {"steps", steps}};
   return scene.dump();
 }
 
-std::string htmlView(const Problem& problem) {
+std::string htmlView(const Problem& problem, const Plan* plan, const HtmlViewParams& params) {
   // '<' only occurs inside JSON strings, where \u003c is the same character: the data can then
   // never close its <script> element.
   std::string data;
-  for (char c : sceneJson(problem)) {
+  for (char c : sceneJson(problem, plan, params)) {
     if (c == '<') {
       data += "\\u003c";
     } else {
@@ -120,8 +261,9 @@ std::string htmlView(const Problem& problem) {
   return html;
 }
 
-void saveHtmlView(const Problem& problem, const std::string& path) {
-  writeFileAtomically(path, htmlView(problem));
+void saveHtmlView(const Problem& problem, const Plan* plan, const std::string& path,
+                  const HtmlViewParams& params) {
+  writeFileAtomically(path, htmlView(problem, plan, params));
 }
 
 }  // namespace sast

@@ -6,18 +6,38 @@
 #include <string>
 
 #include "sast/core/problem.h"
+#include "sast/planner/plan.h"
 
 namespace sast {
 
-/// The viewer's scene data as JSON (format "sast-view/1"): obstacles and objects with their
-/// shapes, the arrangements, and frames. A frame names its arrangement, its step (-1 when there is
-/// none) and its phase ("start" and "goal" for the two frames of a problem-only view).
-std::string sceneJson(const Problem& problem);
+/// How the replay samples a plan's motions.
+struct HtmlViewParams {
+  /// rad: each TRANSIT/TRANSFER segment between two waypoints is split (linearly in joint space,
+  /// the motion the plan stands for) so that no joint moves more than this from frame to frame.
+  double max_joint_step = 0.05;
+};
+
+/// The viewer's scene data as JSON, format "sast-view/1":
+///  - obstacles [{name, shape, pose}], objects [{name, shape}], start, goal: poses are
+///    [x, y, z, qx, qy, qz, qw], shapes {type: box|sphere|cylinder|capsule, size|radius, length};
+///  - robot: {links: [{link, shape}]}, the robot's collision primitives;
+///  - arrangements: the plan's, or [start, goal] without a plan;
+///  - plan: null or {solved, seed, stats, steps: [{object, frame, transfer_frame}]};
+///  - frames: [{arrangement, step, phase, links, held?}]: phase is start, transit, transfer or
+///    goal; links the world poses of the robot's primitives, flattened; held the world pose of the
+///    held object during a TRANSFER (TCP pose * grasp^-1).
+/// Without a plan there are two frames: the start and the goal arrangement, the robot at q_start.
+/// Throws InputError when the plan does not fit the problem (object index, joint vector size,
+/// arrangement count).
+std::string sceneJson(const Problem& problem, const Plan* plan = nullptr,
+                      const HtmlViewParams& params = {});
 
 /// The whole HTML page: sceneJson() and the viewer script, needing no network.
-std::string htmlView(const Problem& problem);
+std::string htmlView(const Problem& problem, const Plan* plan = nullptr,
+                     const HtmlViewParams& params = {});
 
 /// Writes htmlView() to `path` atomically; throws InputError when it cannot be written.
-void saveHtmlView(const Problem& problem, const std::string& path);
+void saveHtmlView(const Problem& problem, const Plan* plan, const std::string& path,
+                  const HtmlViewParams& params = {});
 
 }  // namespace sast
