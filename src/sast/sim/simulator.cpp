@@ -1,0 +1,313 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sast/sim/simulator.h"
+
+#include <cmath>
+#include <dart/collision/CollisionGroup.hpp>
+#include <dart/collision/CollisionObject.hpp>
+#include <dart/collision/bullet/BulletCollisionDetector.hpp>
+#include <dart/collision/dart/DARTCollisionDetector.hpp>
+#include <dart/collision/fcl/FCLCollisionDetector.hpp>
+#include <dart/constraint/BoxedLcpConstraintSolver.hpp>
+#include <dart/constraint/ContactConstraint.hpp>
+#include <dart/constraint/DantzigBoxedLcpSolver.hpp>
+#include <dart/constraint/PgsBoxedLcpSolver.hpp>
+#include <dart/dynamics/BodyNode.hpp>
+#include <dart/dynamics/BoxShape.hpp>
+#include <dart/dynamics/CylinderShape.hpp>
+#include <dart/dynamics/FreeJoint.hpp>
+#include <dart/dynamics/ShapeNode.hpp>
+#include <dart/dynamics/Skeleton.hpp>
+#include <dart/dynamics/SphereShape.hpp>
+#include <dart/dynamics/WeldJoint.hpp>
+#include <dart/simulation/World.hpp>
+#include <unordered_map>
+
+#include "sast/core/error.h"
+
+namespace sast {
+
+namespace dd = dart::dynamics;
+namespace dc = dart::collision;
+
+namespace {
+
+std::shared_ptr<dd::Shape> makeShape(const Shape& s) {
+  switch (s.type) {
+    case Shape::Type::Box:
+      return std::make_shared<dd::BoxShape>(s.size);
+    case Shape::Type::Sphere:
+      return std::make_shared<dd::SphereShape>(s.radius);
+    case Shape::Type::Cylinder:
+      return std::make_shared<dd::CylinderShape>(s.radius, s.length);
+  }
+  return nullptr;
+}
+
+bool hasCylinder(const Problem& p) {
+  for (const Obstacle& o : p.obstacles())
+    if (o.shape.type == Shape::Type::Cylinder) return true;
+  for (const Object& o : p.objects())
+    if (o.shape.type == Shape::Type::Cylinder) return true;
+  return false;
+}
+
+dc::CollisionDetectorPtr makeDetector(CollisionBackend backend) {
+  switch (backend) {
+    case CollisionBackend::Dart:
+      return dc::DARTCollisionDetector::create();
+    case CollisionBackend::Auto:  // resolved by the constructor
+    case CollisionBackend::Bullet:
+      return dc::BulletCollisionDetector::create();
+    case CollisionBackend::Fcl: {
+      auto fcl = dc::FCLCollisionDetector::create();
+      fcl->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE);
+      fcl->setContactPointComputationMethod(dc::FCLCollisionDetector::DART);
+      return fcl;
+    }
+  }
+  return nullptr;
+}
+
+/// m/s, the fastest DART pushes penetrating bodies apart (see the constructor).
+constexpr double kMaxErrorReductionVelocity = 0.01;
+
+/// Where a removed object is parked: far below everything, immobile.
+const Pose kParked = poseFromXyzRpy({0, 0, -1000}, Eigen::Vector3d::Zero());
+
+}  // namespace
+
+double objectDisplacement(const Shape& shape, const Pose& from, const Pose& to) {
+  const Eigen::Vector3d h = shape.halfExtents();
+  double d = 0;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d c((k & 1) ? h.x() : -h.x(), (k & 2) ? h.y() : -h.y(),
+                            (k & 4) ? h.z() : -h.z());
+    d = std::max(d, (to * c - from * c).norm());
+  }
+  return d;
+}
+
+/// The DART world and the bookkeeping around it.
+struct Simulator::World {
+  dart::simulation::WorldPtr world;
+  CollisionBackend backend = CollisionBackend::Dart;
+  std::vector<dd::SkeletonPtr> objects;
+  dd::SkeletonPtr obstacles;
+  std::vector<Shape> shapes;  ///< per object
+  std::unordered_map<const dd::ShapeFrame*, std::string> names;
+  std::unordered_map<const dd::ShapeFrame*, int> object_of;  ///< object index of a shape
+  dc::CollisionDetectorPtr detector;
+  std::shared_ptr<dc::CollisionGroup> object_group, obstacle_group;
+
+  /// Installs a fresh detector in the world's constraint solver and the query groups.
+  void installDetector() {
+    detector = makeDetector(backend);
+    world->getConstraintSolver()->setCollisionDetector(detector);
+    object_group = detector->createCollisionGroup();
+    for (const auto& s : objects) object_group->addShapeFramesOf(s.get());
+    obstacle_group = detector->createCollisionGroup();
+    obstacle_group->addShapeFramesOf(obstacles.get());
+  }
+
+  /// Puts the objects at `a`, at rest, `removed` (if >= 0) parked out of the world, and clears
+  /// all state a previous simulation left behind.
+  void place(const Arrangement& a, int removed) {
+    if (backend == CollisionBackend::Bullet) installDetector();
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      dd::Skeleton& s = *objects[i];
+      const bool parked = static_cast<int>(i) == removed;
+      s.setMobile(!parked);
+      s.setPositions(dd::FreeJoint::convertToPositions(parked ? kParked : a[i]));
+      s.resetVelocities();
+      s.resetAccelerations();
+      s.clearExternalForces();
+      s.clearInternalForces();
+      s.clearConstraintImpulses();
+    }
+    world->reset();
+  }
+
+  Pose pose(std::size_t i) const { return objects[i]->getBodyNode(0)->getWorldTransform(); }
+
+  double displacement(std::size_t i, const Pose& from) const {
+    return objectDisplacement(shapes[i], from, pose(i));
+  }
+};
+
+Simulator::Simulator(const Problem& problem, SimulatorOptions options)
+    : problem_(problem), options_(options), world_(std::make_unique<World>()) {
+  World& w = *world_;
+  w.backend = options_.collision;
+  if (w.backend == CollisionBackend::Auto)
+    w.backend = hasCylinder(problem_) ? CollisionBackend::Bullet : CollisionBackend::Dart;
+  if (w.backend == CollisionBackend::Dart && hasCylinder(problem_))
+    throw InputError("simulator: DART's collision detector does not support cylinders");
+
+  // DART corrects penetration at most at 1 mm/s by default, so an object that landed 1 mm deep
+  // (a drop in settle()) stays that deep for a second. 1 cm/s keeps stacks as still (measured in
+  // docs/simulator.md). A process-wide setting of DART: the same value for every simulator.
+  dart::constraint::ContactConstraint::setMaxErrorReductionVelocity(kMaxErrorReductionVelocity);
+  const PhysicsParams& ph = problem_.physics();
+  w.world = dart::simulation::World::create("sast");
+  w.world->setGravity({0, 0, -9.81});
+  w.world->setTimeStep(ph.time_step);
+  std::unique_ptr<dart::constraint::BoxedLcpConstraintSolver> solver;
+  if (options_.lcp == LcpSolver::Pgs)
+    solver = std::make_unique<dart::constraint::BoxedLcpConstraintSolver>(
+        std::make_shared<dart::constraint::PgsBoxedLcpSolver>());
+  else
+    solver = std::make_unique<dart::constraint::BoxedLcpConstraintSolver>(
+        std::make_shared<dart::constraint::DantzigBoxedLcpSolver>(),
+        std::make_shared<dart::constraint::PgsBoxedLcpSolver>());
+  w.world->setConstraintSolver(std::move(solver));
+
+  // All obstacles are shapes of one fixed body: they never collide among themselves.
+  w.obstacles = dd::Skeleton::create("obstacles");
+  dd::BodyNode* ground = w.obstacles->createJointAndBodyNodePair<dd::WeldJoint>(nullptr).second;
+  for (const Obstacle& o : problem_.obstacles()) {
+    dd::ShapeNode* sn = ground->createShapeNodeWith<dd::CollisionAspect, dd::DynamicsAspect>(
+        makeShape(o.shape), o.name);
+    sn->setRelativeTransform(o.pose);
+    sn->getDynamicsAspect()->setFrictionCoeff(ph.friction);
+    sn->getDynamicsAspect()->setRestitutionCoeff(0.0);
+    w.names[sn] = o.name;
+  }
+  w.obstacles->setMobile(false);
+  w.world->addSkeleton(w.obstacles);
+
+  for (std::size_t i = 0; i < problem_.objects().size(); ++i) {
+    const Object& o = problem_.objects()[i];
+    dd::SkeletonPtr s = dd::Skeleton::create("object:" + o.name);
+    dd::BodyNode::Properties body;
+    body.mName = o.name;
+    dd::BodyNode* bn =
+        s->createJointAndBodyNodePair<dd::FreeJoint>(nullptr, dd::FreeJoint::Properties(), body)
+            .second;
+    const auto shape = makeShape(o.shape);
+    dd::ShapeNode* sn =
+        bn->createShapeNodeWith<dd::CollisionAspect, dd::DynamicsAspect>(shape, o.name);
+    sn->getDynamicsAspect()->setFrictionCoeff(ph.friction);
+    sn->getDynamicsAspect()->setRestitutionCoeff(0.0);
+    bn->setInertia(dd::Inertia(o.mass, Eigen::Vector3d::Zero(), shape->computeInertia(o.mass)));
+    w.names[sn] = o.name;
+    w.object_of[sn] = static_cast<int>(i);
+    w.shapes.push_back(o.shape);
+    w.objects.push_back(s);
+    w.world->addSkeleton(s);
+  }
+  w.installDetector();
+}
+
+Simulator::~Simulator() = default;
+
+CollisionBackend Simulator::collisionBackend() const { return world_->backend; }
+
+namespace {
+
+void checkSize(const Arrangement& a, const Problem& p) {
+  if (a.size() != p.objects().size())
+    throw InputError("arrangement: expected " + std::to_string(p.objects().size()) +
+                     " poses, got " + std::to_string(a.size()));
+}
+
+}  // namespace
+
+bool Simulator::collisionFree(const Arrangement& a, CollisionReport* report) {
+  checkSize(a, problem_);
+  World& w = *world_;
+  w.place(a, -1);
+  const dc::CollisionOption option(true, 1000u);
+  // Each collide() call starts its result afresh.
+  dc::CollisionResult among, with_obstacles;
+  w.object_group->collide(option, &among);
+  w.object_group->collide(w.obstacle_group.get(), option, &with_obstacles);
+  // The deepest contact decides; resting contact (shallow) is no collision.
+  const dc::Contact* deepest = nullptr;
+  for (const dc::CollisionResult* result : {&among, &with_obstacles})
+    for (const dc::Contact& c : result->getContacts())
+      if (c.penetrationDepth > options_.contact_tolerance &&
+          (!deepest || c.penetrationDepth > deepest->penetrationDepth))
+        deepest = &c;
+  if (!deepest) return true;
+  if (report) {
+    const dd::ShapeFrame* f1 = deepest->collisionObject1->getShapeFrame();
+    const dd::ShapeFrame* f2 = deepest->collisionObject2->getShapeFrame();
+    // Name an object first, and the lower-indexed one of two objects.
+    const auto index = [&](const dd::ShapeFrame* f) {
+      const auto it = w.object_of.find(f);
+      return it == w.object_of.end() ? static_cast<int>(a.size()) : it->second;
+    };
+    if (index(f2) < index(f1)) std::swap(f1, f2);
+    report->a = w.names.at(f1);
+    report->b = w.names.at(f2);
+    report->depth = deepest->penetrationDepth;
+  }
+  return false;
+}
+
+bool Simulator::stable(const Arrangement& a, StabilityReport* report) {
+  return runStability(a, -1, report);
+}
+
+bool Simulator::stableWithout(const Arrangement& a, int removed, StabilityReport* report) {
+  if (removed < 0 || removed >= static_cast<int>(problem_.objects().size()))
+    throw InputError("stableWithout: no object with index " + std::to_string(removed));
+  return runStability(a, removed, report);
+}
+
+bool Simulator::runStability(const Arrangement& a, int removed, StabilityReport* report) {
+  checkSize(a, problem_);
+  ++stability_checks_;
+  World& w = *world_;
+  w.place(a, removed);
+  const PhysicsParams& ph = problem_.physics();
+  const long steps = std::lround(ph.settle_time / ph.time_step);
+  std::vector<double> moved(a.size(), 0.0);
+  bool ok = true;
+  for (long k = 0; k < steps && (ok || !options_.early_exit); ++k) {
+    w.world->step();
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (static_cast<int>(i) == removed) continue;
+      const double d = w.displacement(i, a[i]);
+      // NaN (a diverged simulation) counts as moved.
+      moved[i] = std::isnan(d) ? INFINITY : std::max(moved[i], d);
+      if (!(moved[i] < ph.displacement_tolerance)) ok = false;
+    }
+  }
+  if (report) {
+    *report = StabilityReport{};
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (static_cast<int>(i) != removed && (report->object < 0 || moved[i] > report->displacement))
+        *report = StabilityReport{static_cast<int>(i), moved[i]};
+  }
+  return ok;
+}
+
+std::optional<Arrangement> Simulator::settle(const Arrangement& a, double max_time) {
+  checkSize(a, problem_);
+  World& w = *world_;
+  w.place(a, -1);
+  const double dt = problem_.physics().time_step;
+  const long interval = std::max(1L, std::lround(options_.rest_interval / dt));
+  const long steps = std::lround(max_time / dt);
+  const Workspace& ws = problem_.workspace();
+  Arrangement last = a;
+  for (long k = 1; k <= steps; ++k) {
+    w.world->step();
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const Eigen::Vector3d c = w.pose(i).translation();
+      if (!(c.x() >= ws.min.x() && c.x() <= ws.max.x() && c.y() >= ws.min.y() &&
+            c.y() <= ws.max.y() && c.z() >= ws.min.z()))
+        return std::nullopt;
+    }
+    if (k % interval != 0) continue;
+    double motion = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      motion = std::max(motion, w.displacement(i, last[i]));
+    for (std::size_t i = 0; i < a.size(); ++i) last[i] = w.pose(i);
+    if (motion < options_.rest_epsilon) return last;
+  }
+  return std::nullopt;
+}
+
+}  // namespace sast
