@@ -131,6 +131,9 @@ TEST(HtmlView, PlanFramesFollowTheMotionsWithTheHeldObjectInTheHand) {
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     const PlanStep& step = plan.steps[k];
     EXPECT_EQ(steps[k]["object"], step.object);
+    // c0 from the table to the table, the can from the table to the table, c0 onto the can.
+    EXPECT_EQ(steps[k]["from_on"], "table");
+    EXPECT_EQ(steps[k]["to_on"], k == 2 ? "can" : "table");
     const std::size_t pick = steps[k]["transfer_frame"].get<std::size_t>() - 1;
     // The last TRANSIT frame is at the pick configuration, empty-handed, in arrangement k.
     EXPECT_EQ(frames[pick]["phase"], "transit");

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The viewer's side panel: playback controls, ghosts, the list of steps, the plan's statistics.
+// The viewer's side panel: playback controls, ghosts, the list of steps, the plan's statistics,
+// the objects with their colours.
+import { objectColor } from './shapes.js';
 
 function el(tag, attributes = {}, ...children) {
   const node = document.createElement(tag);
@@ -103,8 +105,10 @@ export function buildPanel(viewer) {
       const name = data.objects[step.object].name;
       const from = data.arrangements[k][step.object];
       const to = data.arrangements[k + 1][step.object];
+      const on = (support) => (support ? ` on ${support}` : '');
       const item = el('li', { title: 'show this step', onclick: () => viewer.setFrame(step.frame) },
-        el('b', {}, name), ` ${xyz(from)} → ${xyz(to)}`);
+        el('b', {}, name), `${on(step.from_on)} → ${on(step.to_on) || ' elsewhere'}`,
+        el('div', { class: 'sast-where' }, `${xyz(from)} → ${xyz(to)}`));
       items.push(item);
       list.append(item);
     });
@@ -117,6 +121,13 @@ export function buildPanel(viewer) {
     table.append(el('tr', {}, el('td', {}, 'frames'), el('td', {}, String(viewer.frameCount))));
     panel.append(el('h2', {}, 'Statistics'), table);
   }
+  const objects = el('ul', { class: 'sast-objects' });
+  data.objects.forEach((object, o) => {
+    const swatch = el('span', { class: 'sast-swatch', style: `background:#${objectColor(o).getHexString()}` });
+    objects.append(el('li', {}, swatch, el('b', {}, object.name), ` ${object.shape.type}`,
+      el('div', { class: 'sast-where' }, `${xyz(data.start[o])} → ${xyz(data.goal[o])}`)));
+  });
+  panel.append(el('h2', {}, 'Objects: start → goal'), objects);
   panel.append(el('p', { class: 'sast-help' }, 'drag: orbit · right-drag: pan · wheel: zoom · space: play/pause'));
 
   let shownStep = -2;

@@ -40,5 +40,5 @@ export function setPoseBetween(object, a, b, u) {
 
 /// A distinct, saturated colour for object i.
 export function objectColor(i) {
-  return new THREE.Color().setHSL((i * 0.61803398875) % 1, 0.65, 0.52);
+  return new THREE.Color().setHSL((i * 0.61803398875) % 1, 0.75, 0.5);
 }

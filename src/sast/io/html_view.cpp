@@ -162,6 +162,37 @@ void checkPlan(const Plan& plan, const Problem& problem, const Robot& robot) {
   }
 }
 
+/// World axis-aligned bounding box of a shape at a pose.
+Eigen::AlignedBox3d worldBox(const Shape& shape, const Pose& pose) {
+  const Eigen::Vector3d half = pose.linear().cwiseAbs() * shape.halfExtents();
+  return {pose.translation() - half, pose.translation() + half};
+}
+
+/// The name of what object o rests on in arrangement a: the obstacle or object whose top is
+/// within 1 cm of o's bottom and which overlaps o seen from above; empty when there is none.
+std::string supportName(const Problem& problem, const Arrangement& a, int o) {
+  const Eigen::AlignedBox3d box = worldBox(problem.objects()[o].shape, a[o]);
+  std::string best;
+  double best_gap = 0.01;
+  const auto consider = [&](const std::string& name, const Eigen::AlignedBox3d& other) {
+    const double gap = std::abs(box.min().z() - other.max().z());
+    const bool overlaps = box.min().x() < other.max().x() && other.min().x() < box.max().x() &&
+                          box.min().y() < other.max().y() && other.min().y() < box.max().y();
+    if (overlaps && gap < best_gap) {
+      best = name;
+      best_gap = gap;
+    }
+  };
+  for (const Obstacle& obstacle : problem.obstacles()) {
+    consider(obstacle.name, worldBox(obstacle.shape, obstacle.pose));
+  }
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (int(i) != o)
+      consider(problem.objects()[i].name, worldBox(problem.objects()[i].shape, a[i]));
+  }
+  return best;
+}
+
 /// Escapes text for an HTML element's content.
 std::string htmlEscape(const std::string& s) {
   std::string out;
@@ -228,6 +259,8 @@ std::string sceneJson(const Problem& problem, const Plan* plan, const HtmlViewPa
     const std::size_t transfer = frames.size();
     frames.addPath(s, s, "transfer", step.transfer, params.max_joint_step, &step.grasp);
     steps.push_back({{"object", step.object},
+                     {"from_on", supportName(problem, plan->arrangements[k], step.object)},
+                     {"to_on", supportName(problem, plan->arrangements[k + 1], step.object)},
                      {"frame", std::min(first, frames.size() - 1)},
                      {"transfer_frame", std::min(transfer, frames.size() - 1)}});
   }

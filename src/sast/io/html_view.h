@@ -22,7 +22,9 @@ struct HtmlViewParams {
 ///    [x, y, z, qx, qy, qz, qw], shapes {type: box|sphere|cylinder|capsule, size|radius, length};
 ///  - robot: {links: [{link, shape}]}, the robot's collision primitives;
 ///  - arrangements: the plan's, or [start, goal] without a plan;
-///  - plan: null or {solved, seed, stats, steps: [{object, frame, transfer_frame}]};
+///  - plan: null or {solved, seed, stats, steps: [{object, from_on, to_on, frame,
+///    transfer_frame}]}: from_on / to_on name what the object rests on before / after the step
+///    (empty if nothing), frame and transfer_frame are where the step's TRANSIT and TRANSFER begin;
 ///  - frames: [{arrangement, step, phase, links, held?}]: phase is start, transit, transfer or
 ///    goal; links the world poses of the robot's primitives, flattened; held the world pose of the
 ///    held object during a TRANSFER (TCP pose * grasp^-1).
