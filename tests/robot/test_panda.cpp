@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <dart/collision/CollisionFilter.hpp>
+#include <dart/collision/CollisionGroup.hpp>
+#include <dart/collision/CollisionOption.hpp>
+#include <dart/collision/bullet/BulletCollisionDetector.hpp>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 
@@ -30,7 +34,7 @@ TEST(Panda, ZeroConfigurationMatchesPublishedFlangeAndTcp) {
   ASSERT_EQ(robot.dof(), 7u);
   const Pose tcp = robot.tcpPose(JointVector::Zero(7));
   // Flange: x = a4 - a5 + a7 = 0.088, z = d1 + d3 + d5 - d_flange = 0.926; TCP 0.1034 below.
-  const Pose flange = robot.skeleton()->getBodyNode("panda_link8")->getWorldTransform();
+  const Pose flange = robot.skeleton()->getBodyNode("panda_hand")->getWorldTransform();
   EXPECT_LT((flange.translation() - Eigen::Vector3d(0.088, 0, 0.926)).norm(), 1e-12);
   EXPECT_LT((tcp.translation() - Eigen::Vector3d(0.088, 0, 0.8226)).norm(), 1e-12);
   EXPECT_LT((tcp.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);  // pointing down
@@ -148,6 +152,32 @@ TEST(Panda, LinkShapesCoverArmAndOpenFingers) {
   EXPECT_NEAR((pads[0] - pads[1]).norm(), 0.08 + 0.0152, 1e-4);
   EXPECT_LT(((pads[0] + pads[1]) / 2 - tcp.translation()).norm(), 1e-3);
   EXPECT_NEAR(std::abs((pads[0] - pads[1]).normalized().dot(tcp.linear().col(1))), 1.0, 1e-9);
+}
+
+TEST(Panda, SelfCollisionFilterSkipsAdjacentAndNeverCollidingLinks) {
+  Robot robot(pandaSpec());
+  auto detector = dart::collision::BulletCollisionDetector::create();
+  auto group = detector->createCollisionGroup(robot.skeleton().get());
+  dart::collision::CollisionOption option;
+  option.collisionFilter = robot.selfCollisionFilter();
+  // Ready pose: only parent/child capsules overlap.
+  robot.setPositions(joints({0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4}));
+  EXPECT_FALSE(group->collide(option));
+  // Upper arm tilted to the joint-2 limit: link 3's capsule overlaps link 1's, a pair the
+  // filter skips (the real links never touch).
+  robot.setPositions(joints({0, 1.7, 0, -1.0, 0, 1.5, 0}));
+  EXPECT_FALSE(group->collide(option));
+  EXPECT_TRUE(group->collide(dart::collision::CollisionOption(
+      false, 1, std::make_shared<dart::collision::BodyNodeCollisionFilter>())));
+  // Wrist folded back: the hand hits link 5.
+  robot.setPositions(joints({0, 0, 0, -1.5, 0, -0.0175, 0}));
+  EXPECT_TRUE(group->collide(option));
+  // A copy's filter refers to the copy's bodies.
+  Robot copy(robot);
+  auto copy_group = detector->createCollisionGroup(copy.skeleton().get());
+  option.collisionFilter = copy.selfCollisionFilter();
+  copy.setPositions(joints({0, 1.7, 0, -1.0, 0, 1.5, 0}));
+  EXPECT_FALSE(copy_group->collide(option));
 }
 
 }  // namespace

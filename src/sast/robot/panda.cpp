@@ -148,12 +148,14 @@ dart::dynamics::SkeletonPtr makeSkeleton(const Pose& base) {
   addCapsule(body(7), {0, 0, 0.01}, 'z', 0.04, 0.14, link7_frame);
   addCapsule(body(7), {0.06, 0, 0.082}, 'x', 0.03, 0.01, link7_frame);
 
-  Pose flange = Pose::Identity();
-  flange.translation() = Vec3(0, 0, kDFlange);
-  BodyNode* link8 = addWeld(skel, body(7), "panda_joint8", "panda_link8", flange);
+  // The hand sits on the flange (franka_description's panda_link8, 0.107 m along link 7's z),
+  // turned by kHandYaw. It is welded straight to link 7, without the shapeless link 8 between, so
+  // that hand and link 7 are adjacent bodies (their capsules overlap; self-collision checks
+  // that skip adjacent bodies must skip them).
   Pose hand_mount = Pose::Identity();
+  hand_mount.translation() = Vec3(0, 0, kDFlange);
   hand_mount.linear() = rotZ(kHandYaw);
-  BodyNode* hand = addWeld(skel, link8, "panda_hand_joint", kTcpLink, hand_mount);
+  BodyNode* hand = addWeld(skel, body(7), "panda_hand_joint", kTcpLink, hand_mount);
   // The palm: franka_description's first hand capsule. Its second one (at z = 0.10) encloses the
   // space between the fingers and would collide with every held object, so it is left out.
   addCapsule(hand, {0, 0, 0.04}, 'y', 0.04, 0.1);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <dart/collision/CollisionFilter.hpp>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/BoxShape.hpp>
 #include <dart/dynamics/CapsuleShape.hpp>
@@ -110,6 +111,8 @@ Robot::Robot(const RobotSpec& spec, RobotParams params) : spec_(spec), params_(p
     }
   }
   warmShapes(skel_);
+  // DART's BodyNodeCollisionFilter skips a skeleton's own pairs unless this is on.
+  skel_->enableSelfCollisionCheck();
   bindSkeleton();
   joint_names_ = spec_.arm_joints;
   lower_.resize(dof());
@@ -175,6 +178,19 @@ void Robot::setPositions(const JointVector& q) {
 Pose Robot::tcpPose(const JointVector& q) {
   setPositions(q);
   return tcp_body_->getWorldTransform() * tcp_offset_;
+}
+
+std::shared_ptr<dart::collision::BodyNodeCollisionFilter> Robot::selfCollisionFilter() const {
+  auto filter = std::make_shared<dart::collision::BodyNodeCollisionFilter>();
+  for (std::size_t b = 1; b < skel_->getNumBodyNodes(); ++b) {
+    const auto* body = skel_->getBodyNode(b);
+    if (body->getParentBodyNode())
+      filter->addBodyNodePairToBlackList(body, body->getParentBodyNode());
+  }
+  if (panda_)
+    filter->addBodyNodePairToBlackList(skel_->getBodyNode("panda_link1"),
+                                       skel_->getBodyNode("panda_link3"));
+  return filter;
 }
 
 std::vector<LinkShape> Robot::linkShapes(const JointVector& q) {

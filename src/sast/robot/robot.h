@@ -4,12 +4,17 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <dart/dynamics/SmartPointer.hpp>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "sast/core/pose.h"
 #include "sast/core/problem.h"
+
+namespace dart::collision {
+class BodyNodeCollisionFilter;
+}
 
 namespace sast {
 
@@ -101,6 +106,12 @@ class Robot {
   dart::dynamics::BodyNode* tcpBody() const { return tcp_body_; }
   /// The TCP relative to tcpBody().
   const Pose& tcpOffset() const { return tcp_offset_; }
+
+  /// A collision filter for checks that include the robot's own skeleton: skips parent/child
+  /// bodies (their shapes touch at every joint) and the body pairs the model declares
+  /// never-colliding (Panda: link1-link3, whose conservative capsules overlap for |q2| > 1.29
+  /// although the real links never touch). Refers to this robot's skeleton only.
+  std::shared_ptr<dart::collision::BodyNodeCollisionFilter> selfCollisionFilter() const;
 
   /// Collision primitives of every link at configuration q (for the viewer).
   std::vector<LinkShape> linkShapes(const JointVector& q);
