@@ -9,6 +9,7 @@
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 
+#include "ik_round_trip.h"
 #include "sast/robot/robot.h"
 
 namespace sast {
@@ -88,24 +89,8 @@ TEST(Panda, JointLimitsAreTheDatasheetValues) {
 TEST(Panda, IkRoundTripOnRandomReachablePoses) {
   Robot robot(pandaSpec());
   std::mt19937_64 rng(42);
-  int solved = 0;
   const int trials = 300;
-  for (int t = 0; t < trials; ++t) {
-    JointVector q(7);
-    for (int i = 0; i < 7; ++i)
-      q[i] = std::uniform_real_distribution<double>(robot.lowerLimits()[i],
-                                                    robot.upperLimits()[i])(rng);
-    const Pose target = robot.tcpPose(q);
-    const auto solutions = robot.inverseKinematics(target, rng, 8);
-    if (!solutions.empty()) ++solved;
-    EXPECT_LE(solutions.size(), 8u);
-    for (const auto& s : solutions) {
-      EXPECT_TRUE(robot.withinLimits(s));
-      const Pose reached = robot.tcpPose(s);
-      EXPECT_LT((reached.translation() - target.translation()).norm(), 1e-6);
-      EXPECT_LT(rotationAngle(reached, target), 1e-6);
-    }
-  }
+  const int solved = ikRoundTrip(robot, rng, trials, 8);
   EXPECT_GE(solved, trials * 95 / 100) << solved << " of " << trials;
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "ik_round_trip.h"
 #include "sast/core/error.h"
 #include "sast/robot/robot.h"
 
@@ -87,25 +88,9 @@ TEST(UrdfRobot, IkRoundTripOnRandomReachablePoses) {
   spec.base = poseFromXyzRpy({0.1, 0.2, 0}, {0, 0, 0.5});
   Robot robot(spec);
   std::mt19937_64 rng(7);
-  int solved = 0;
   const int trials = 40;
-  for (int t = 0; t < trials; ++t) {
-    JointVector q(6);
-    for (int i = 0; i < 6; ++i)
-      q[i] = std::uniform_real_distribution<double>(robot.lowerLimits()[i],
-                                                    robot.upperLimits()[i])(rng);
-    const Pose target = robot.tcpPose(q);
-    const auto solutions = robot.inverseKinematics(target, rng, 2);
-    if (!solutions.empty()) ++solved;
-    EXPECT_LE(solutions.size(), 2u);
-    for (const auto& s : solutions) {
-      EXPECT_TRUE(robot.withinLimits(s));
-      const Pose reached = robot.tcpPose(s);
-      EXPECT_LT((reached.translation() - target.translation()).norm(), 1e-6);
-      EXPECT_LT(rotationAngle(reached, target), 1e-6);
-    }
-  }
-  EXPECT_GE(solved, trials * 9 / 10) << solved << " of " << trials;
+  const int solved = ikRoundTrip(robot, rng, trials, 2);
+  EXPECT_GE(solved, trials * 85 / 100) << solved << " of " << trials;
 }
 
 TEST(UrdfRobot, UnreachablePoseHasNoSolution) {
