@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Both arrangements of every generated problem (seeds 1-20 of each family) are valid with the
+// real simulator: collision-free and stable, so `sast check` accepts them.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include "sast/problems/generators.h"
+#include "sast/sim/simulator.h"
+
+namespace sast {
+namespace {
+
+constexpr int kSeeds = 20;
+/// Stable() allows physics().displacement_tolerance (5 mm); generated structures must stay far
+/// below it so that a small change of the simulator does not turn them invalid.
+constexpr double kMaxDisplacement = 0.001;
+
+/// One line per invalid arrangement of seeds 1-20 of `family`. Each check steps 1 s of physics,
+/// so the seeds are spread over (at most two) threads, each with its own Simulator.
+std::vector<std::string> invalidArrangements(const std::string& family) {
+  const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+  std::atomic<int> next{1};
+  std::vector<std::vector<std::string>> failures(threads);
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) {
+    pool.emplace_back([&, t] {
+      for (int seed = next++; seed <= kSeeds; seed = next++) {
+        const Problem p = generate(family, seed);
+        Simulator sim(p);
+        for (const auto& [which, a] : {std::pair{"start", &p.start()}, {"goal", &p.goal()}}) {
+          const std::string what = p.name() + " " + which + ": ";
+          CollisionReport collision;
+          StabilityReport moved;
+          if (!sim.collisionFree(*a, &collision)) {
+            failures[t].push_back(what + collision.a + " collides with " + collision.b +
+                                  " (depth " + std::to_string(collision.depth) + " m)");
+          } else if (!sim.stable(*a, &moved) || moved.displacement > kMaxDisplacement) {
+            failures[t].push_back(what + "c" + std::to_string(moved.object) + " moved " +
+                                  std::to_string(moved.displacement) + " m");
+          }
+        }
+      }
+    });
+  }
+  for (std::thread& t : pool) t.join();
+  std::vector<std::string> all;
+  for (const auto& f : failures) all.insert(all.end(), f.begin(), f.end());
+  return all;
+}
+
+class ValidFamily : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ValidFamily, StartAndGoalAreCollisionFreeAndStable) {
+  const std::vector<std::string> failures = invalidArrangements(GetParam());
+  for (const std::string& f : failures) ADD_FAILURE() << f;
+  EXPECT_TRUE(failures.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Generators, ValidFamily, ::testing::ValuesIn(problemFamilies()),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace sast
