@@ -38,9 +38,9 @@ struct RobotParams {
   /// over its joint range in a random order, each giving up to 8 closed-form branches).
   int panda_q7_samples = 24;
   /// URDF arms: random restarts of the damped-least-squares solver per IK query.
-  int ik_restarts = 40;
+  int ik_restarts = 80;
   /// URDF arms: damped-least-squares iterations per restart.
-  int ik_iterations = 150;
+  int ik_iterations = 50;
   /// A solution is kept when its TCP is within this distance (m) and angle (rad) of the target.
   double ik_tolerance = 1e-7;
   /// Two solutions closer than this (max joint difference) count as one.
