@@ -15,6 +15,8 @@ enum Status : int {
   kNoPlan = 3,     ///< no plan within the time limit
 };
 
+/// `sast check PROBLEM`: are start and goal collision-free and stable?
+void addCheck(CLI::App& app, int& status);
 /// `sast generate FAMILY [--seed N] [-o FILE]`: writes a problem of the paper's Fig. 4.
 void addGenerate(CLI::App& app, int& status);
 /// `sast view PROBLEM [PLAN] -o FILE.html`: the HTML replay.

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("sast ") + SAST_VERSION);
   app.require_subcommand(1);
   int status = kOk;
+  addCheck(app, status);
   addGenerate(app, status);
   addView(app, status);
   try {

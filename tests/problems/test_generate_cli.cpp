@@ -1,59 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `sast generate` run as a user runs it: the built executable, its output and exit statuses.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "sast/core/problem_io.h"
 #include "sast/problems/generators.h"
+#include "support/run_sast.h"
 
 namespace sast {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class GenerateCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("sast-generate-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  /// Runs `sast ARGS` (a shell-quoted string), capturing stdout, stderr and the exit status.
-  CliResult sast(const std::string& args) const {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = std::string("'") + SAST_EXECUTABLE + "' " + args + " >'" +
-                            out.string() + "' 2>'" + err.string() + "'";
-    const int raw = std::system(cmd.c_str());
-    CliResult r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = readText(out);
-    r.err = readText(err);
-    return r;
-  }
-
-  fs::path dir_;
-};
+using test::CliResult;
+using test::readText;
+using GenerateCli = test::CliTest;
 
 TEST_F(GenerateCli, WritesTheLibrarysYamlToStdout) {
   const CliResult r = sast("generate transform --seed 7");

@@ -193,7 +193,7 @@ TEST(Simulator, CylinderStandsOnTheTable) {
   d.start = d.goal = {at(0.5, 0, 0.05)};
   const Problem p(d);
   Simulator sim(p);
-  EXPECT_EQ(sim.collisionBackend(), CollisionBackend::Bullet);
+  EXPECT_EQ(sim.collisionBackend(), CollisionBackend::Fcl);
   EXPECT_TRUE(sim.collisionFree(p.start()));
   EXPECT_TRUE(sim.stable(p.start()));
   SimulatorOptions dart;

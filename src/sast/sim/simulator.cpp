@@ -20,6 +20,8 @@
 #include <dart/dynamics/SphereShape.hpp>
 #include <dart/dynamics/WeldJoint.hpp>
 #include <dart/simulation/World.hpp>
+#include <iostream>
+#include <mutex>
 #include <unordered_map>
 
 #include "sast/core/error.h"
@@ -55,12 +57,20 @@ dc::CollisionDetectorPtr makeDetector(CollisionBackend backend) {
   switch (backend) {
     case CollisionBackend::Dart:
       return dc::DARTCollisionDetector::create();
-    case CollisionBackend::Auto:  // resolved by the constructor
     case CollisionBackend::Bullet:
       return dc::BulletCollisionDetector::create();
+    case CollisionBackend::Auto:  // resolved by the constructor
     case CollisionBackend::Fcl: {
       auto fcl = dc::FCLCollisionDetector::create();
-      fcl->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE);
+      {
+        // DART warns on std::cerr that FCL's primitives are incomplete, every time; we chose
+        // them knowingly (docs/simulator.md), so the warning is silenced.
+        static std::mutex cerr_mutex;
+        const std::lock_guard<std::mutex> lock(cerr_mutex);
+        std::streambuf* cerr_buf = std::cerr.rdbuf(nullptr);
+        fcl->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE);
+        std::cerr.rdbuf(cerr_buf);
+      }
       fcl->setContactPointComputationMethod(dc::FCLCollisionDetector::DART);
       return fcl;
     }
@@ -139,7 +149,7 @@ Simulator::Simulator(const Problem& problem, SimulatorOptions options)
   World& w = *world_;
   w.backend = options_.collision;
   if (w.backend == CollisionBackend::Auto)
-    w.backend = hasCylinder(problem_) ? CollisionBackend::Bullet : CollisionBackend::Dart;
+    w.backend = hasCylinder(problem_) ? CollisionBackend::Fcl : CollisionBackend::Dart;
   if (w.backend == CollisionBackend::Dart && hasCylinder(problem_))
     throw InputError("simulator: DART's collision detector does not support cylinders");
 

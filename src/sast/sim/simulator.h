@@ -31,7 +31,7 @@ double objectDisplacement(const Shape& shape, const Pose& from, const Pose& to);
 
 /// Collision detectors of DART the simulator can run on (measurements in docs/simulator.md).
 enum class CollisionBackend {
-  Auto,    ///< Dart when every shape is a box or a sphere, Bullet otherwise (Dart lacks cylinders)
+  Auto,    ///< Dart when every shape is a box or a sphere, Fcl otherwise (Dart lacks cylinders)
   Dart,    ///< DART's own analytic detector (boxes and spheres only)
   Fcl,     ///< FCL with analytic primitives (DART's own routines for box and sphere pairs)
   Bullet,  ///< Bullet; a fresh detector is installed before every check (Bullet caches contacts)

@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `sast check` run as a user runs it: the built executable, its output and exit statuses.
+#include <gtest/gtest.h>
+
+#include "support/run_sast.h"
+
+namespace sast {
+namespace {
+
+namespace fs = std::filesystem;
+using test::CliResult;
+using test::readText;
+
+const fs::path kStack = fs::path(SAST_TEST_DATA) / "cube_stack.yaml";
+const fs::path kTwoCubes = fs::path(SAST_TEST_DATA) / "two_cubes.yaml";
+
+class CheckCli : public test::CliTest {
+ protected:
+  CliResult check(const fs::path& file) const { return sast("check '" + file.string() + "'"); }
+
+  /// Writes `source` with the first occurrence of `from` replaced by `to` as bad.yaml.
+  fs::path edited(const fs::path& source, const std::string& from, const std::string& to) const {
+    std::string text = readText(source);
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    const fs::path file = dir_ / "bad.yaml";
+    std::ofstream(file) << text;
+    return file;
+  }
+
+  /// Runs check on `file` and expects status 2 and one line on stderr naming the file, `key`
+  /// and `what`, nothing on stdout.
+  void expectMalformed(const fs::path& file, const std::string& key, const std::string& what) {
+    const CliResult r = check(file);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    ASSERT_FALSE(r.err.empty());
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_NE(r.err.find(file.string() + ": "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(key), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+  }
+};
+
+TEST_F(CheckCli, ValidProblem) {
+  const CliResult r = check(kStack);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "start: valid\ngoal: valid\n");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST_F(CheckCli, ProblemWithCylinders) {
+  const CliResult r = check(kTwoCubes);
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(r.out, "start: valid\ngoal: valid\n");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST_F(CheckCli, TopplingGoalNamesTheObjectThatMoved) {
+  // c0 on top, 4 cm off the stack's axis: it falls.
+  const CliResult r =
+      check(edited(kStack, "c0: {xyz: [0.5, 0.0, 0.125]}", "c0: {xyz: [0.54, 0.0, 0.125]}"));
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.out.rfind("start: valid\ngoal: invalid: c0 moved ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("(tolerance 0.005 m)"), std::string::npos) << r.out;
+}
+
+TEST_F(CheckCli, CollidingStartNamesThePair) {
+  // c1 sunk 1 cm into c0.
+  const CliResult r =
+      check(edited(kStack, "c1: {xyz: [0.5, 0.0, 0.075]}", "c1: {xyz: [0.5, 0.0, 0.065]}"));
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.out.rfind("start: invalid: c0 collides with c1 (depth 0.01", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\ngoal: valid\n"), std::string::npos) << r.out;
+}
+
+TEST_F(CheckCli, ObjectInTheTable) {
+  const CliResult r =
+      check(edited(kStack, "c2: {xyz: [0.5, 0.0, 0.025]", "c2: {xyz: [0.5, 0.0, 0.02]"));
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.out.find("goal: invalid: c2 collides with table (depth 0.005"), std::string::npos)
+      << r.out;
+}
+
+TEST_F(CheckCli, MalformedYaml) {
+  expectMalformed(edited(kStack, "objects:", "objects: [\n"), "line", "YAML syntax error");
+}
+
+TEST_F(CheckCli, TruncatedFile) {
+  const std::string text = readText(kStack);
+  const fs::path file = dir_ / "bad.yaml";
+  std::ofstream(file) << text.substr(0, text.find("goal:"));
+  expectMalformed(file, "goal", "missing required key");
+}
+
+TEST_F(CheckCli, UnknownKey) {
+  expectMalformed(edited(kStack, "mass: 0.1}", "mass: 0.1, colour: red}"), "objects[0].colour",
+                  "unknown key");
+}
+
+TEST_F(CheckCli, MissingKey) {
+  expectMalformed(edited(kStack, "name: cube-stack\n", ""), "name", "missing required key");
+}
+
+TEST_F(CheckCli, WrongType) {
+  expectMalformed(edited(kStack, "mass: 0.1}", "mass: heavy}"), "objects[0].mass",
+                  "expected a number");
+}
+
+TEST_F(CheckCli, NegativeSize) {
+  expectMalformed(edited(kStack, "size: [0.05, 0.05, 0.05]", "size: [0.05, -0.05, 0.05]"),
+                  "objects[0].size", "positive");
+}
+
+TEST_F(CheckCli, NotANumber) {
+  expectMalformed(edited(kStack, "xyz: [0.5, 0.0, 0.075]", "xyz: [0.5, .nan, 0.075]"),
+                  "start.c1.xyz[1]", "finite");
+}
+
+TEST_F(CheckCli, DuplicateNames) {
+  expectMalformed(edited(kStack, "{name: c1,", "{name: c0,"), "objects[1].name",
+                  "duplicate name 'c0'");
+}
+
+TEST_F(CheckCli, MissingStartPose) {
+  expectMalformed(edited(kStack, "  c1: {xyz: [0.5, 0.0, 0.075]}\n", ""), "start.c1",
+                  "object has no pose");
+}
+
+TEST_F(CheckCli, MissingFile) {
+  expectMalformed(dir_ / "none.yaml", "none.yaml", "cannot open file");
+}
+
+TEST_F(CheckCli, MissingArgument) {
+  const CliResult r = sast("check");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, "");
+}
+
+}  // namespace
+}  // namespace sast
