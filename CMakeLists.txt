@@ -39,6 +39,9 @@ add_subdirectory(src/sast)
 # The thin command-line layer.
 add_subdirectory(src/cli)
 
+# Performance measurements (docs/simulator.md).
+add_subdirectory(bench)
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

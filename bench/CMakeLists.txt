@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Benchmarks (Google Benchmark): built with the project, run by hand, never by CTest.
+find_package(benchmark REQUIRED)
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE sast::sast benchmark::benchmark)
+target_compile_options(bench_sim PRIVATE -Wall -Wextra)

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The simulator's measurements behind docs/simulator.md: time per stability check of a resting
+// 6-cube stack and of one with an overhanging top cube, with each collision detector and LCP
+// solver, and the displacement each lets the resting stack drift (counter `drift_m`).
+//   build/bench/bench_sim [--benchmark_filter=Dart]
+#include <benchmark/benchmark.h>
+
+#include "sast/sim/simulator.h"
+
+namespace sast {
+namespace {
+
+constexpr double kSide = 0.05;
+
+Pose at(double x, double y, double z) { return poseFromXyzRpy({x, y, z}, {0, 0, 0}); }
+
+/// Six 5 cm cubes stacked on a table.
+Problem stack6() {
+  Problem::Data d;
+  d.name = "stack6";
+  d.robot.model = "panda";
+  d.robot.start = std::vector<double>(7, 0.0);
+  d.obstacles.push_back({"table", Shape::box({1.0, 1.2, 0.1}), at(0.5, 0, -0.05)});
+  for (int i = 0; i < 6; ++i) {
+    d.objects.push_back(
+        {"c" + std::to_string(i), Shape::box(Eigen::Vector3d::Constant(kSide)), 0.1});
+    d.start.push_back(at(0.5, 0, kSide / 2 + i * kSide));
+  }
+  d.goal = d.start;
+  return Problem(d);
+}
+
+SimulatorOptions options(const benchmark::State& state) {
+  SimulatorOptions o;
+  o.collision = static_cast<CollisionBackend>(state.range(0));
+  o.lcp = static_cast<LcpSolver>(state.range(1));
+  return o;
+}
+
+/// One stable() check of the resting stack (runs the whole settle time).
+void restingStack(benchmark::State& state) {
+  const Problem p = stack6();
+  Simulator sim(p, options(state));
+  StabilityReport r;
+  for (auto _ : state) benchmark::DoNotOptimize(sim.stable(p.start(), &r));
+  state.counters["drift_m"] = r.displacement;
+  state.counters["stable"] = sim.stable(p.start());
+}
+
+/// One stable() check of the stack with its top cube pushed sideways by range(2) percent of its
+/// side (50: its centre of mass right above the edge below): stops once the cube has moved
+/// beyond the tolerance.
+void overhangingStack(benchmark::State& state) {
+  const Problem p = stack6();
+  Arrangement a = p.start();
+  a[5] = at(0.5 + state.range(2) / 100.0 * kSide, 0, 5.5 * kSide);
+  Simulator sim(p, options(state));
+  bool stable = true;
+  for (auto _ : state) benchmark::DoNotOptimize(stable = sim.stable(a));
+  state.counters["stable"] = stable;
+}
+
+/// One collisionFree() check of the stack.
+void collisionCheck(benchmark::State& state) {
+  const Problem p = stack6();
+  Simulator sim(p, options(state));
+  for (auto _ : state) benchmark::DoNotOptimize(sim.collisionFree(p.start()));
+}
+
+/// Arguments: detector, LCP solver, then each of `extra` as a third argument (if any).
+void configurations(benchmark::internal::Benchmark* b, const std::vector<int64_t>& extra) {
+  for (CollisionBackend d :
+       {CollisionBackend::Dart, CollisionBackend::Fcl, CollisionBackend::Bullet})
+    for (LcpSolver l : {LcpSolver::Dantzig, LcpSolver::Pgs}) {
+      if (extra.empty()) b->Args({static_cast<int>(d), static_cast<int>(l)});
+      for (int64_t x : extra) b->Args({static_cast<int>(d), static_cast<int>(l), x});
+    }
+  b->Unit(benchmark::kMillisecond);
+}
+
+void detectorsAndSolvers(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"detector", "lcp"});
+  configurations(b, {});
+}
+
+void overhangs(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"detector", "lcp", "overhang%"});
+  configurations(b, {45, 50, 60});
+}
+
+BENCHMARK(restingStack)->Apply(detectorsAndSolvers);
+BENCHMARK(overhangingStack)->Apply(overhangs);
+BENCHMARK(collisionCheck)->Apply(detectorsAndSolvers)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace sast
+
+BENCHMARK_MAIN();
