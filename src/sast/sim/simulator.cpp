@@ -156,7 +156,12 @@ Simulator::Simulator(const Problem& problem, SimulatorOptions options)
   // DART corrects penetration at most at 1 mm/s by default, so an object that landed 1 mm deep
   // (a drop in settle()) stays that deep for a second. 1 cm/s keeps stacks as still (measured in
   // docs/simulator.md). A process-wide setting of DART: the same value for every simulator.
-  dart::constraint::ContactConstraint::setMaxErrorReductionVelocity(kMaxErrorReductionVelocity);
+  // Set once (thread-safe static initialisation): simulators of other threads may be stepping.
+  static const bool erv_set = [] {
+    dart::constraint::ContactConstraint::setMaxErrorReductionVelocity(kMaxErrorReductionVelocity);
+    return true;
+  }();
+  (void)erv_set;
   const PhysicsParams& ph = problem_.physics();
   w.world = dart::simulation::World::create("sast");
   w.world->setGravity({0, 0, -9.81});
