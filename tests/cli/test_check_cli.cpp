@@ -99,6 +99,11 @@ TEST_F(CheckCli, UnknownKey) {
                   "unknown key");
 }
 
+TEST_F(CheckCli, DuplicateKey) {
+  expectMalformed(edited(kStack, "mass: 0.1}", "mass: 0.1, mass: 1}"), "objects[0].mass",
+                  "duplicate key");
+}
+
 TEST_F(CheckCli, MissingKey) {
   expectMalformed(edited(kStack, "name: cube-stack\n", ""), "name", "missing required key");
 }

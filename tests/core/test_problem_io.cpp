@@ -81,7 +81,8 @@ TEST(ProblemIo, DefaultsWhenOptionalSectionsAreAbsent) {
 
 TEST(ProblemIo, RoundTripGivesTheSameProblem) {
   const Problem a = loadProblem(kFile);
-  const std::string path = (std::filesystem::temp_directory_path() / "sast_roundtrip.yaml").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "sast_roundtrip.yaml").string();
   saveProblem(a, path);
   const Problem b = loadProblem(path);
   // Exact to rounding: rotations pass through a quaternion on the way.
@@ -130,7 +131,8 @@ TEST(ProblemIo, MalformedYaml) {
 TEST(ProblemIo, TruncatedFile) {
   const std::string text = readText(kFile);
   expectError(text.substr(0, text.find("start:\n  c0")), "start", "missing required key");
-  expectError(text.substr(0, text.find("  can: {xyz: [0.5, 0.0")), "goal.can", "object has no pose");
+  expectError(text.substr(0, text.find("  can: {xyz: [0.5, 0.0")), "goal.can",
+              "object has no pose");
 }
 
 TEST(ProblemIo, MissingKeys) {
@@ -149,8 +151,8 @@ TEST(ProblemIo, UnknownKeys) {
   expectError(edited("mass: 0.2", "mass: 0.2, colour: red"), "objects[1].colour", "unknown key");
   expectError(edited("model: panda", "model: kuka"), "robot.model", "unknown built-in model");
   expectError(edited("shape: sphere", "shape: cone"), "obstacles[1].shape", "unknown shape");
-  expectError(edited("  c0: {xyz: [0.5, 0.0, 0.125]}", "  c9: {xyz: [0.5, 0.0, 0.125]}"),
-              "goal.c9", "no object of that name");
+  expectError(edited("  c0: {xyz: [0.5, 0.0, 0.125]}", "  c9: {xyz: [0.5, 0.0, 0.125]}"), "goal.c9",
+              "no object of that name");
 }
 
 TEST(ProblemIo, WrongTypes) {
@@ -175,9 +177,10 @@ TEST(ProblemIo, BadValues) {
   expectError(edited("xyz: [0.5, 0.0, 0.025]", "xyz: [0.5, .nan, 0.025]"), "start.c0.xyz[1]",
               "finite");
   expectError(edited("friction: 0.8", "friction: .inf"), "physics.friction", "finite");
-  expectError(edited("quat: [0, 0, 0.3826834, 0.9238795]", "quat: [0, 0, 0, 0]"),
-              "start.can.quat", "norm");
-  expectError(edited("{xyz: [0.5, 0.0, 0.125]}", "{xyz: [0.5, 0.0, 0.125], rpy: [0, 0, 0], quat: [0, 0, 0, 1]}"),
+  expectError(edited("quat: [0, 0, 0.3826834, 0.9238795]", "quat: [0, 0, 0, 0]"), "start.can.quat",
+              "norm");
+  expectError(edited("{xyz: [0.5, 0.0, 0.125]}",
+                     "{xyz: [0.5, 0.0, 0.125], rpy: [0, 0, 0], quat: [0, 0, 0, 1]}"),
               "goal.c0", "not both");
   expectError(edited("min: [0.30, -0.35, 0.00]", "min: [0.80, -0.35, 0.00]"), "workspace",
               "min must not exceed max");
@@ -190,9 +193,27 @@ TEST(ProblemIo, DuplicateNames) {
   expectError(edited("{name: c0,", "{name: table,"), "objects[0].name", "duplicate name 'table'");
 }
 
+TEST(ProblemIo, DuplicateKeys) {
+  expectError(edited("name: two-cubes", "name: two-cubes\nname: again"), "name", "duplicate key");
+  expectError(edited("mass: 0.1", "mass: 0.1, mass: 0.2"), "objects[0].mass", "duplicate key");
+  expectError(edited("  c0: {xyz: [0.5, 0.0, 0.125]}",
+                     "  c0: {xyz: [0.5, 0.0, 0.125]}\n  c0: {xyz: [0.5, 0.0, 0.2]}"),
+              "goal.c0", "duplicate key");
+}
+
 TEST(ProblemIo, ObjectWithoutStartOrGoalPose) {
   expectError(edited("  c0: {xyz: [0.5, 0.0, 0.025]}\n", ""), "start.c0", "object has no pose");
   expectError(edited("  can: {xyz: [0.5, 0.0, 0.05]}\n", ""), "goal.can", "object has no pose");
+}
+
+TEST(ProblemIo, DirectoryIsNoProblemFile) {
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  try {
+    loadProblem(dir);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a problem file");
+  }
 }
 
 TEST(ProblemIo, MissingFile) {

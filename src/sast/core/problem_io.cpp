@@ -36,13 +36,14 @@ class Reader {
     if (!node_.IsSequence()) fail("expected a sequence");
   }
 
-  /// Fails on any key not in `allowed`.
+  /// Fails on any key not in `allowed`, and on a key given twice (YAML readers would keep one).
   void allowKeys(std::initializer_list<const char*> allowed) const {
     requireMap();
-    std::set<std::string> ok(allowed.begin(), allowed.end());
+    std::set<std::string> ok(allowed.begin(), allowed.end()), seen;
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>();
       if (!ok.count(key)) child(key).fail("unknown key");
+      if (!seen.insert(key).second) child(key).fail("duplicate key");
     }
   }
 
@@ -57,9 +58,7 @@ class Reader {
     return child(key);
   }
   std::size_t size() const { return node_.size(); }
-  Reader at(std::size_t i) const {
-    return Reader(node_[i], path_ + "[" + std::to_string(i) + "]");
-  }
+  Reader at(std::size_t i) const { return Reader(node_[i], path_ + "[" + std::to_string(i) + "]"); }
 
   double number() const {
     if (!node_.IsScalar()) fail("expected a number");
@@ -107,7 +106,8 @@ Pose readPose(const Reader& r) {
   if (r.has("quat")) {
     const Reader qr = r.child("quat");
     const std::vector<double> q = qr.numbers();
-    if (q.size() != 4) qr.fail("expected 4 numbers [qx, qy, qz, qw], got " + std::to_string(q.size()));
+    if (q.size() != 4)
+      qr.fail("expected 4 numbers [qx, qy, qz, qw], got " + std::to_string(q.size()));
     const Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);
     if (quat.norm() < 1e-6) qr.fail("quaternion norm is below 1e-6");
     return poseFromXyzQuat(xyz, quat);
@@ -141,12 +141,14 @@ Shape readShape(const Reader& r) {
 }
 
 RobotSpec readRobot(const Reader& r, const fs::path& base_dir) {
-  r.allowKeys({"model", "urdf", "arm_joints", "tcp_link", "tcp_offset", "gripper", "base", "start"});
+  r.allowKeys(
+      {"model", "urdf", "arm_joints", "tcp_link", "tcp_offset", "gripper", "base", "start"});
   RobotSpec spec;
   if (r.has("model") == r.has("urdf")) r.fail("give exactly one of model or urdf");
   if (r.has("model")) {
     spec.model = r.child("model").string();
-    if (spec.model != "panda") r.child("model").fail("unknown built-in model '" + spec.model + "' (known: panda)");
+    if (spec.model != "panda")
+      r.child("model").fail("unknown built-in model '" + spec.model + "' (known: panda)");
     for (const char* key : {"arm_joints", "tcp_link", "tcp_offset", "gripper"})
       if (r.has(key)) r.child(key).fail("only for urdf robots");
   } else {
@@ -199,6 +201,7 @@ Arrangement readArrangement(const Reader& r, const std::vector<Object>& objects)
     std::size_t i = 0;
     while (i < objects.size() && objects[i].name != name) ++i;
     if (i == objects.size()) r.child(name).fail("no object of that name");
+    if (seen[i]) r.child(name).fail("duplicate key");
     a[i] = readPose(r.child(name));
     seen[i] = true;
   }
@@ -227,7 +230,8 @@ Problem parseDocument(const YAML::Node& root, const fs::path& base_dir) {
       for (std::size_t i = 0; i < obs.size(); ++i) {
         const Reader e = obs.at(i);
         e.allowKeys({"name", "shape", "size", "radius", "length", "pose"});
-        d.obstacles.push_back({e.required("name").string(), readShape(e), readPose(e.required("pose"))});
+        d.obstacles.push_back(
+            {e.required("name").string(), readShape(e), readPose(e.required("pose"))});
       }
     }
   }
@@ -281,8 +285,8 @@ void emitShape(YAML::Emitter& e, const Shape& s) {
       e << YAML::Key << "radius" << YAML::Value << s.radius;
       break;
     case Shape::Type::Cylinder:
-      e << YAML::Key << "radius" << YAML::Value << s.radius << YAML::Key << "length"
-        << YAML::Value << s.length;
+      e << YAML::Key << "radius" << YAML::Value << s.radius << YAML::Key << "length" << YAML::Value
+        << s.length;
       break;
   }
 }
@@ -304,8 +308,8 @@ Problem parseProblem(const std::string& yaml, const std::string& file) {
     try {
       root = YAML::Load(yaml);
     } catch (const YAML::Exception& ex) {
-      throw InputError("line " + std::to_string(ex.mark.line + 1) + ": YAML syntax error: " +
-                       ex.msg);
+      throw InputError("line " + std::to_string(ex.mark.line + 1) +
+                       ": YAML syntax error: " + ex.msg);
     }
     if (!root.IsMap()) throw InputError("(top level): expected a mapping of problem keys");
     return parseDocument(root, fs::absolute(fs::path(file)).parent_path());
@@ -317,6 +321,7 @@ Problem parseProblem(const std::string& yaml, const std::string& file) {
 }
 
 Problem loadProblem(const std::string& path) {
+  if (fs::is_directory(path)) throw InputError(path + ": is a directory, not a problem file");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");
   std::stringstream ss;
@@ -341,8 +346,8 @@ std::string problemToYaml(const Problem& p) {
     emitPose(e, r.tcp_offset);
     if (r.gripper) {
       e << YAML::Key << "gripper" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-        << "max_opening" << YAML::Value << r.gripper->max_opening << YAML::Key
-        << "finger_depth" << YAML::Value << r.gripper->finger_depth << YAML::EndMap;
+        << "max_opening" << YAML::Value << r.gripper->max_opening << YAML::Key << "finger_depth"
+        << YAML::Value << r.gripper->finger_depth << YAML::EndMap;
     }
   }
   e << YAML::Key << "base" << YAML::Value;
@@ -351,10 +356,9 @@ std::string problemToYaml(const Problem& p) {
   e << YAML::EndMap;
   const PhysicsParams& ph = p.physics();
   e << YAML::Key << "physics" << YAML::Value << YAML::BeginMap << YAML::Key << "time_step"
-    << YAML::Value << ph.time_step << YAML::Key << "settle_time" << YAML::Value
-    << ph.settle_time << YAML::Key << "displacement_tolerance" << YAML::Value
-    << ph.displacement_tolerance << YAML::Key << "friction" << YAML::Value << ph.friction
-    << YAML::EndMap;
+    << YAML::Value << ph.time_step << YAML::Key << "settle_time" << YAML::Value << ph.settle_time
+    << YAML::Key << "displacement_tolerance" << YAML::Value << ph.displacement_tolerance
+    << YAML::Key << "friction" << YAML::Value << ph.friction << YAML::EndMap;
   e << YAML::Key << "workspace" << YAML::Value << YAML::BeginMap << YAML::Key << "min"
     << YAML::Value;
   emitVec(e, p.workspace().min);
