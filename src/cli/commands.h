@@ -21,5 +21,7 @@ void addCheck(CLI::App& app, int& status);
 void addGenerate(CLI::App& app, int& status);
 /// `sast view PROBLEM [PLAN] -o FILE.html`: the HTML replay.
 void addView(CLI::App& app, int& status);
+/// `sast validate PROBLEM PLAN`: checks a plan independently of the planner.
+void addValidate(CLI::App& app, int& status);
 
 }  // namespace sast::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   addCheck(app, status);
   addGenerate(app, status);
   addView(app, status);
+  addValidate(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `sast validate PROBLEM PLAN`: checks a plan independently of the planner.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "sast/core/problem_io.h"
+#include "sast/io/plan_io.h"
+#include "sast/validate/validator.h"
+
+namespace sast::cli {
+
+namespace {
+struct ValidateOptions {
+  std::string problem, plan;
+  ValidateParams params;
+  bool no_execute = false;
+};
+}  // namespace
+
+void addValidate(CLI::App& app, int& status) {
+  auto opts = std::make_shared<ValidateOptions>();
+  ValidateParams& p = opts->params;
+  CLI::App* cmd = app.add_subcommand(
+      "validate",
+      "Check a plan against its problem, independently of the planner; exit 0 valid, "
+      "1 invalid (the first failure is printed), 2 malformed input");
+  cmd->add_option("PROBLEM", opts->problem, "problem file (YAML)")->required();
+  cmd->add_option("PLAN", opts->plan, "plan file (JSON)")->required();
+  const auto positive = CLI::PositiveNumber;
+  cmd->add_option("--pose-tolerance", p.pose_tolerance,
+                  "m and rad: poses that must agree (start, goal, objects a step leaves)")
+      ->capture_default_str()
+      ->check(positive);
+  cmd->add_option("--tcp-tolerance", p.tcp_tolerance,
+                  "m and rad: pick/place TCP vs object pose * grasp")
+      ->capture_default_str()
+      ->check(positive);
+  cmd->add_option("--joint-tolerance", p.joint_tolerance,
+                  "rad: joint limit widening; gap allowed where consecutive paths meet")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-joint-step", p.max_joint_step,
+                  "rad: largest change of a joint between consecutive waypoints")
+      ->capture_default_str()
+      ->check(positive);
+  cmd->add_option("--resolution", p.resolution,
+                  "rad: largest change of a joint between collision-checked configurations")
+      ->capture_default_str()
+      ->check(positive);
+  cmd->add_option("--contact-tolerance", p.contact_tolerance,
+                  "m: penetration of an object that is contact, not collision")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--no-execute", opts->no_execute, "skip the replay in the physics simulator");
+  cmd->add_option("--execution-speed", p.execution_speed,
+                  "rad/s: speed of the fastest joint in the replay")
+      ->capture_default_str()
+      ->check(positive);
+  cmd->add_option("--execution-tolerance", p.execution_tolerance,
+                  "m: how far an object not held may move in the replay")
+      ->capture_default_str()
+      ->check(positive);
+  cmd->callback([opts, &status] {
+    const Problem problem = loadProblem(opts->problem);
+    const Plan plan = loadPlan(opts->plan, problem);
+    opts->params.execute = !opts->no_execute;
+    const ValidationResult r = validatePlan(problem, plan, opts->params);
+    if (r.valid) {
+      std::cout << "valid: " << plan.steps.size() << " steps"
+                << (opts->params.execute ? "" : " (not executed)") << "\n";
+      status = kOk;
+    } else {
+      std::cout << "invalid: " << r.message << "\n";
+      status = kInvalid;
+    }
+  });
+}
+
+}  // namespace sast::cli

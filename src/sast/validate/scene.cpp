@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sast/validate/scene.h"
+
+#include <dart/collision/CollisionFilter.hpp>
+#include <dart/collision/CollisionGroup.hpp>
+#include <dart/collision/CollisionObject.hpp>
+#include <dart/collision/CollisionResult.hpp>
+#include <dart/collision/fcl/FCLCollisionDetector.hpp>
+#include <dart/dynamics/BodyNode.hpp>
+#include <dart/dynamics/BoxShape.hpp>
+#include <dart/dynamics/CapsuleShape.hpp>
+#include <dart/dynamics/CylinderShape.hpp>
+#include <dart/dynamics/DegreeOfFreedom.hpp>
+#include <dart/dynamics/Joint.hpp>
+#include <dart/dynamics/ShapeNode.hpp>
+#include <dart/dynamics/SimpleFrame.hpp>
+#include <dart/dynamics/Skeleton.hpp>
+#include <dart/dynamics/SphereShape.hpp>
+#include <iostream>
+#include <set>
+#include <unordered_map>
+
+namespace sast {
+
+namespace dc = dart::collision;
+namespace dd = dart::dynamics;
+
+dd::ShapePtr dartShape(const Shape& shape, double shrink) {
+  const auto less = [&](double extent, double by) { return std::max(extent - by, 0.5 * extent); };
+  switch (shape.type) {
+    case Shape::Type::Box:
+      return std::make_shared<dd::BoxShape>(Eigen::Vector3d(less(shape.size.x(), 2 * shrink),
+                                                            less(shape.size.y(), 2 * shrink),
+                                                            less(shape.size.z(), 2 * shrink)));
+    case Shape::Type::Sphere:
+      return std::make_shared<dd::SphereShape>(less(shape.radius, shrink));
+    case Shape::Type::Cylinder:
+      return std::make_shared<dd::CylinderShape>(less(shape.radius, shrink),
+                                                 less(shape.length, 2 * shrink));
+  }
+  return nullptr;
+}
+
+std::shared_ptr<dc::FCLCollisionDetector> makeDetector() {
+  auto detector = dc::FCLCollisionDetector::create();
+  // DART warns on stderr that FCL's primitives are incomplete; those the validator uses (box,
+  // sphere, cylinder, mesh) are not, so the warning is kept off the user's terminal.
+  std::streambuf* cerr = std::cerr.rdbuf(nullptr);
+  detector->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE);
+  std::cerr.rdbuf(cerr);
+  detector->setContactPointComputationMethod(dc::FCLCollisionDetector::DART);
+  return detector;
+}
+
+dd::SkeletonPtr fclRobotCopy(const Robot& robot) {
+  dd::SkeletonPtr copy = robot.skeleton()->cloneSkeleton();
+  for (std::size_t b = 0; b < copy->getNumBodyNodes(); ++b) {
+    dd::BodyNode* body = copy->getBodyNode(b);
+    for (dd::ShapeNode* node : body->getShapeNodesWith<dd::CollisionAspect>()) {
+      if (!node->getDynamicsAspect()) node->createDynamicsAspect();
+      const auto* capsule = dynamic_cast<const dd::CapsuleShape*>(node->getShape().get());
+      if (!capsule) continue;
+      const double r = capsule->getRadius(), h = capsule->getHeight();
+      const Pose at = node->getRelativeTransform();
+      const auto add = [&](const dd::ShapePtr& shape, double z, const char* part) {
+        body->createShapeNodeWith<dd::CollisionAspect, dd::DynamicsAspect>(shape,
+                                                                           node->getName() + part)
+            ->setRelativeTransform(at * Eigen::Translation3d(0, 0, z));
+      };
+      add(std::make_shared<dd::CylinderShape>(r, h), 0, " cylinder");
+      add(std::make_shared<dd::SphereShape>(r), h / 2, " top");
+      add(std::make_shared<dd::SphereShape>(r), -h / 2, " bottom");
+      node->remove();
+    }
+  }
+  return copy;
+}
+
+struct ValidationScene::Impl {
+  /// Lets FCL check only the pairs checked() accepts.
+  struct Filter : dc::CollisionFilter {
+    explicit Filter(const Impl& i) : impl(i) {}
+    bool ignoresCollision(const dc::CollisionObject* a,
+                          const dc::CollisionObject* b) const override {
+      const int ia = impl.entity_of.at(a->getShapeFrame());
+      const int ib = impl.entity_of.at(b->getShapeFrame());
+      return ia == ib || !impl.checked(ia, ib);
+    }
+    const Impl& impl;
+  };
+
+  /// A thing that collides: a robot link (all its shapes), an obstacle or an object.
+  struct Entity {
+    enum Kind { Link, Obstacle, Object } kind;
+    int index;  ///< object or obstacle index; body node index for links
+    std::string name;
+    const dd::BodyNode* body = nullptr;  ///< links only
+    bool in_hand = false;                ///< links only
+  };
+  enum class Mode { Arrangement, Motion, MountedContacts };
+
+  dd::SkeletonPtr skel;
+  std::vector<std::size_t> dofs;  ///< skeleton index of each arm joint
+  dd::BodyNode* tcp_body = nullptr;
+  Pose tcp_offset = Pose::Identity();
+  std::shared_ptr<dc::FCLCollisionDetector> detector = makeDetector();
+  std::unique_ptr<dc::CollisionGroup> group;
+  std::vector<std::shared_ptr<dd::SimpleFrame>> frames;  // keeps obstacle and object frames alive
+  std::vector<dd::SimpleFrame*> object_frames;
+  std::vector<Entity> entities;
+  std::unordered_map<const dd::ShapeFrame*, int> entity_of;
+  std::set<std::pair<int, int>> mounted;  ///< robot pairs in contact at q_start
+  std::shared_ptr<Filter> filter = std::make_shared<Filter>(*this);
+  Mode mode = Mode::Arrangement;
+  int held = -1;
+  Pose grasp_inverse = Pose::Identity();
+
+  Impl(const Problem& problem, const Robot& robot, double tolerance)
+      : skel(fclRobotCopy(robot)), tcp_offset(robot.tcpOffset()) {
+    group = detector->createCollisionGroup();
+    for (const std::string& name : robot.jointNames())
+      dofs.push_back(skel->getJoint(name)->getDof(0)->getIndexInSkeleton());
+    tcp_body = skel->getBodyNode(robot.tcpBody()->getName());
+    std::set<const dd::BodyNode*> hand{tcp_body};
+    for (std::size_t b = 0; b < skel->getNumBodyNodes(); ++b) {
+      const dd::BodyNode* body = skel->getBodyNode(b);
+      if (hand.count(body->getParentBodyNode())) hand.insert(body);  // bodies come parents first
+      const int id = static_cast<int>(entities.size());
+      entities.push_back(
+          {Entity::Link, static_cast<int>(b), body->getName(), body, hand.count(body) > 0});
+      for (const dd::ShapeNode* node : body->getShapeNodesWith<dd::CollisionAspect>())
+        entity_of[node] = id;
+      group->addShapeFramesOf(body);
+    }
+    const auto addFrame = [&](Entity::Kind kind, int index, const std::string& name,
+                              const dd::ShapePtr& shape, const Pose& pose) {
+      auto frame = std::make_shared<dd::SimpleFrame>(dd::Frame::World(), name, pose);
+      frame->setShape(shape);
+      entity_of[frame.get()] = static_cast<int>(entities.size());
+      entities.push_back({kind, index, name});
+      group->addShapeFrame(frame.get());
+      frames.push_back(frame);
+      return frame.get();
+    };
+    for (std::size_t i = 0; i < problem.obstacles().size(); ++i) {
+      const Obstacle& o = problem.obstacles()[i];
+      addFrame(Entity::Obstacle, static_cast<int>(i), o.name, dartShape(o.shape, 0), o.pose);
+    }
+    for (std::size_t i = 0; i < problem.objects().size(); ++i) {
+      const Object& o = problem.objects()[i];
+      object_frames.push_back(addFrame(Entity::Object, static_cast<int>(i), o.name,
+                                       dartShape(o.shape, tolerance), problem.start()[i]));
+    }
+    // Record the robot pairs in contact at q_start: those are how the robot is built or mounted.
+    mode = Mode::MountedContacts;
+    skel->setPositions(dofs, Eigen::Map<const Eigen::VectorXd>(problem.robot().start.data(),
+                                                               problem.robot().start.size()));
+    dc::CollisionResult result;
+    group->collide(dc::CollisionOption(true, 100000, filter), &result);
+    for (const dc::Contact& c : result.getContacts()) mounted.insert(pairOf(c));
+    mode = Mode::Arrangement;
+  }
+
+  std::pair<int, int> pairOf(const dc::Contact& c) const {
+    const int a = entity_of.at(c.collisionObject1->getShapeFrame());
+    const int b = entity_of.at(c.collisionObject2->getShapeFrame());
+    return {std::min(a, b), std::max(a, b)};
+  }
+
+  /// Whether the pair of entities `a`, `b` is checked in the current mode.
+  bool checked(int ia, int ib) const {
+    const Entity* a = &entities[ia];
+    const Entity* b = &entities[ib];
+    if (a->kind > b->kind) std::swap(a, b);  // Link < Obstacle < Object
+    const bool held_a = a->kind == Entity::Object && a->index == held;
+    const bool held_b = b->kind == Entity::Object && b->index == held;
+    switch (mode) {
+      case Mode::Arrangement:
+        return b->kind == Entity::Object && a->kind != Entity::Link;
+      case Mode::MountedContacts:
+        return a->kind == Entity::Link && b->kind != Entity::Object;
+      case Mode::Motion:
+        if (a->kind == Entity::Link && b->kind == Entity::Link) {
+          if (a->body->getParentBodyNode() == b->body || b->body->getParentBodyNode() == a->body)
+            return false;
+          if (a->in_hand && b->in_hand) return false;
+        }
+        if (a->kind == Entity::Link && b->kind != Entity::Object)
+          return !mounted.count({std::min(ia, ib), std::max(ia, ib)});
+        if (a->kind == Entity::Link) return !(held_b && a->in_hand);
+        return held_a || held_b;  // objects at rest were checked by arrangementCollision()
+    }
+    return false;
+  }
+
+  std::optional<std::string> collide() {
+    dc::CollisionResult result;
+    if (!group->collide(dc::CollisionOption(true, 1, filter), &result)) return std::nullopt;
+    const auto [a, b] = pairOf(result.getContact(0));
+    return entities[a].name + " vs " + entities[b].name;
+  }
+};
+
+ValidationScene::ValidationScene(const Problem& problem, const Robot& robot,
+                                 double contact_tolerance)
+    : impl_(std::make_unique<Impl>(problem, robot, contact_tolerance)) {}
+
+ValidationScene::~ValidationScene() = default;
+
+std::optional<std::string> ValidationScene::arrangementCollision(const Arrangement& a) {
+  impl_->mode = Impl::Mode::Arrangement;
+  impl_->held = -1;
+  for (std::size_t i = 0; i < a.size(); ++i) impl_->object_frames[i]->setRelativeTransform(a[i]);
+  return impl_->collide();
+}
+
+void ValidationScene::setMotion(const Arrangement& a, int held, const Pose& grasp) {
+  impl_->mode = Impl::Mode::Motion;
+  impl_->held = held;
+  impl_->grasp_inverse = grasp.inverse();
+  for (std::size_t i = 0; i < a.size(); ++i) impl_->object_frames[i]->setRelativeTransform(a[i]);
+}
+
+std::optional<std::string> ValidationScene::motionCollision(const JointVector& q) {
+  impl_->skel->setPositions(impl_->dofs, q);
+  if (impl_->held >= 0)
+    impl_->object_frames[impl_->held]->setRelativeTransform(
+        impl_->tcp_body->getWorldTransform() * impl_->tcp_offset * impl_->grasp_inverse);
+  return impl_->collide();
+}
+
+}  // namespace sast

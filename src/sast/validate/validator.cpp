@@ -1,0 +1,339 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sast/validate/validator.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <optional>
+
+#include "sast/core/error.h"
+#include "sast/robot/robot.h"
+#include "sast/sim/simulator.h"
+#include "sast/validate/replay.h"
+#include "sast/validate/scene.h"
+
+namespace sast {
+namespace {
+
+const char* phaseName(Phase phase) { return phase == Phase::Transit ? "transit" : "transfer"; }
+
+ValidationResult failure(Check check, std::string message) {
+  ValidationResult r;
+  r.valid = false;
+  r.check = check;
+  r.message = std::string(checkName(check)) + ": " + message;
+  return r;
+}
+
+/// Index of the joint that differs most between a and b.
+Eigen::Index largestJointChange(const JointVector& a, const JointVector& b) {
+  Eigen::Index j = 0;
+  (a - b).cwiseAbs().maxCoeff(&j);
+  return j;
+}
+
+/// "0.0123 m, 0.0400 rad": how far pose b is from pose a.
+std::string poseOffset(const Pose& a, const Pose& b) {
+  return fmt::format("{:.4g} m, {:.4g} rad", (a.translation() - b.translation()).norm(),
+                     rotationAngle(a, b));
+}
+
+double poseError(const Pose& a, const Pose& b) {
+  return std::max((a.translation() - b.translation()).norm(), rotationAngle(a, b));
+}
+
+/// The static checks of one plan, in the order validatePlan() documents.
+class Validator {
+ public:
+  Validator(const Problem& problem, const Plan& plan, const ValidateParams& params)
+      : problem_(problem),
+        plan_(plan),
+        p_(params),
+        robot_(problem.robot()),
+        scene_(problem, robot_, params.contact_tolerance) {
+    requireShape();
+  }
+
+  ValidationResult run() {
+    if (auto r = jointNames()) return *r;
+    if (auto r = startAndGoal()) return *r;
+    if (auto r = arrangements()) return *r;
+    if (auto r = stepObjects()) return *r;
+    if (auto r = motions()) return *r;
+    if (p_.execute) return replayPlan(problem_, robot_, plan_, p_);
+    return {};
+  }
+
+ private:
+  using Result = std::optional<ValidationResult>;
+
+  /// Misuse, not an invalid plan: a plan that does not even fit the problem.
+  void requireShape() const {
+    const std::size_t n = problem_.objects().size();
+    if (plan_.arrangements.size() != plan_.steps.size() + 1)
+      throw InputError("plan: arrangements: expected one more than steps");
+    for (std::size_t k = 0; k < plan_.arrangements.size(); ++k)
+      if (plan_.arrangements[k].size() != n)
+        throw InputError(fmt::format("plan: arrangements[{}]: {} poses for {} objects", k,
+                                     plan_.arrangements[k].size(), n));
+    for (std::size_t k = 0; k < plan_.steps.size(); ++k) {
+      const PlanStep& s = plan_.steps[k];
+      if (s.object < 0 || s.object >= static_cast<int>(n))
+        throw InputError(fmt::format("plan: steps[{}].object: no object {}", k, s.object));
+      for (const JointPath* path : {&s.transit, &s.transfer})
+        for (const JointVector& q : *path)
+          if (static_cast<std::size_t>(q.size()) != robot_.dof())
+            throw InputError(fmt::format("plan: steps[{}]: a waypoint of {} values for {} joints",
+                                         k, q.size(), robot_.dof()));
+    }
+  }
+
+  const std::string& name(int object) const { return problem_.objects()[object].name; }
+
+  Result jointNames() const {
+    if (plan_.joint_names == robot_.jointNames()) return std::nullopt;
+    std::string expected;
+    for (const std::string& n : robot_.jointNames()) expected += (expected.empty() ? "" : ", ") + n;
+    return failure(Check::JointNames,
+                   "the plan's joint names are not the robot's arm joints (" + expected + ")");
+  }
+
+  Result startAndGoal() const {
+    const auto compare = [&](Check check, int k, const Arrangement& expected,
+                             const char* what) -> Result {
+      for (std::size_t i = 0; i < expected.size(); ++i) {
+        const Pose& pose = plan_.arrangements[k][i];
+        if (approxEqual(pose, expected[i], p_.pose_tolerance)) continue;
+        ValidationResult r = failure(
+            check, fmt::format("arrangement {}: {} is {} from its {} pose", k,
+                               name(static_cast<int>(i)), poseOffset(pose, expected[i]), what));
+        r.arrangement = k;
+        r.object = static_cast<int>(i);
+        r.amount = poseError(pose, expected[i]);
+        return r;
+      }
+      return std::nullopt;
+    };
+    if (auto r = compare(Check::Start, 0, problem_.start(), "start")) return r;
+    return compare(Check::Goal, static_cast<int>(plan_.steps.size()), problem_.goal(), "goal");
+  }
+
+  Result arrangements() {
+    Simulator sim(problem_);
+    for (std::size_t k = 0; k < plan_.arrangements.size(); ++k) {
+      const Arrangement& a = plan_.arrangements[k];
+      if (const auto pair = scene_.arrangementCollision(a)) {
+        ValidationResult r = failure(Check::ArrangementCollision,
+                                     fmt::format("arrangement {}: {} (penetration beyond {} m)", k,
+                                                 *pair, p_.contact_tolerance));
+        r.arrangement = static_cast<int>(k);
+        return r;
+      }
+      StabilityReport report;
+      if (!sim.stable(a, &report)) {
+        ValidationResult r = failure(
+            Check::ArrangementStability,
+            fmt::format(
+                "arrangement {}: {} moves {:.4g} m when simulated for {} s (tolerance {} m)", k,
+                name(report.object), report.displacement, problem_.physics().settle_time,
+                problem_.physics().displacement_tolerance));
+        r.arrangement = static_cast<int>(k);
+        r.object = report.object;
+        r.amount = report.displacement;
+        return r;
+      }
+    }
+    return std::nullopt;
+  }
+
+  Result stepObjects() const {
+    for (std::size_t k = 0; k < plan_.steps.size(); ++k) {
+      const Arrangement& before = plan_.arrangements[k];
+      const Arrangement& after = plan_.arrangements[k + 1];
+      std::vector<int> moved;
+      for (std::size_t i = 0; i < before.size(); ++i)
+        if (!approxEqual(before[i], after[i], p_.pose_tolerance))
+          moved.push_back(static_cast<int>(i));
+      const int object = plan_.steps[k].object;
+      if (moved.size() <= 1 && (moved.empty() || moved[0] == object)) continue;
+      std::string names;
+      for (int i : moved)
+        names += fmt::format("{}{} ({})", names.empty() ? "" : ", ", name(i),
+                             poseOffset(before[i], after[i]));
+      ValidationResult r = failure(
+          Check::StepObjects,
+          fmt::format("step {} moves {} from arrangement {} to {}, but a step moves its object {} "
+                      "only",
+                      k, names, k, k + 1, name(object)));
+      r.step = static_cast<int>(k);
+      r.object = moved[0] == object ? moved[1] : moved[0];
+      r.amount = poseError(before[r.object], after[r.object]);
+      return r;
+    }
+    return std::nullopt;
+  }
+
+  Result motions() {
+    JointVector q = Eigen::Map<const Eigen::VectorXd>(problem_.robot().start.data(),
+                                                      problem_.robot().start.size());
+    for (std::size_t k = 0; k < plan_.steps.size(); ++k) {
+      const PlanStep& s = plan_.steps[k];
+      const int step = static_cast<int>(k);
+      const Arrangement& before = plan_.arrangements[k];
+      const char* from = k == 0 ? "q_start" : "the previous step's place configuration";
+      if (auto r = path(step, Phase::Transit, s.transit, q, from, before, -1, s.grasp)) return r;
+      if (auto r = grasp(step, Phase::Transit, before[s.object] * s.grasp, s.object)) return r;
+      if (auto r = path(step, Phase::Transfer, s.transfer, s.transit.back(),
+                        "the pick configuration", before, s.object, s.grasp))
+        return r;
+      if (auto r =
+              grasp(step, Phase::Transfer, plan_.arrangements[k + 1][s.object] * s.grasp, s.object))
+        return r;
+      q = s.transfer.back();
+    }
+    return std::nullopt;
+  }
+
+  ValidationResult pathFailure(Check check, int step, Phase phase, int waypoint,
+                               const std::string& what) const {
+    ValidationResult r = failure(
+        check, fmt::format("step {} {} waypoint {}: {}", step, phaseName(phase), waypoint, what));
+    r.step = step;
+    r.phase = phase;
+    r.waypoint = waypoint;
+    return r;
+  }
+
+  /// Continuity, joint limits and collisions of one TRANSIT (held < 0) or TRANSFER.
+  Result path(int step, Phase phase, const JointPath& path, const JointVector& from,
+              const char* from_name, const Arrangement& a, int held, const Pose& grasp) {
+    if (path.empty()) {
+      ValidationResult r = pathFailure(Check::Continuity, step, phase, 0, "the path is empty");
+      r.waypoint = -1;
+      return r;
+    }
+    const std::vector<std::string>& joints = robot_.jointNames();
+    const double start_gap = (path[0] - from).cwiseAbs().maxCoeff();
+    if (start_gap > p_.joint_tolerance) {
+      const Eigen::Index j = largestJointChange(path[0], from);
+      ValidationResult r = pathFailure(
+          Check::Continuity, step, phase, 0,
+          fmt::format("starts {:.4g} rad ({}) away from {}", start_gap, joints[j], from_name));
+      r.amount = start_gap;
+      return r;
+    }
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const JointVector& q = path[i];
+      if (!robot_.withinLimits(q, p_.joint_tolerance)) {
+        Eigen::Index j = 0;
+        const JointVector below = robot_.lowerLimits() - q, above = q - robot_.upperLimits();
+        below.cwiseMax(above).maxCoeff(&j);
+        ValidationResult r =
+            pathFailure(Check::JointLimits, step, phase, static_cast<int>(i),
+                        fmt::format("{} = {:.6g} is outside its limits [{:.6g}, {:.6g}]", joints[j],
+                                    q[j], robot_.lowerLimits()[j], robot_.upperLimits()[j]));
+        r.amount = q[j];
+        return r;
+      }
+      if (i == 0) continue;
+      const double jump = (q - path[i - 1]).cwiseAbs().maxCoeff();
+      if (jump > p_.max_joint_step) {
+        ValidationResult r =
+            pathFailure(Check::Continuity, step, phase, static_cast<int>(i),
+                        fmt::format("{} jumps {:.4g} rad from waypoint {} (max_joint_step {} rad)",
+                                    joints[largestJointChange(q, path[i - 1])], jump, i - 1,
+                                    p_.max_joint_step));
+        r.amount = jump;
+        return r;
+      }
+    }
+    scene_.setMotion(a, held, grasp);
+    const auto collision = [&](int waypoint, const JointVector& q,
+                               const std::string& where) -> Result {
+      const auto pair = scene_.motionCollision(q);
+      if (!pair) return std::nullopt;
+      ValidationResult r =
+          pathFailure(Check::PathCollision, step, phase, waypoint,
+                      *pair + where + (held >= 0 ? ", holding " + name(held) : ""));
+      r.object = held;
+      return r;
+    };
+    if (auto r = collision(0, path[0], "")) return r;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      const JointVector& q0 = path[i - 1];
+      const JointVector& q1 = path[i];
+      const int n =
+          std::max(1, static_cast<int>(std::ceil((q1 - q0).cwiseAbs().maxCoeff() / p_.resolution)));
+      for (int s = 1; s <= n; ++s) {
+        const double t = static_cast<double>(s) / n;
+        const std::string where =
+            s == n ? ""
+                   : fmt::format(" on the way to waypoint {} (at {:.3f} of the segment)", i, t);
+        if (auto r = collision(static_cast<int>(s == n ? i : i - 1), q0 + t * (q1 - q0), where))
+          return r;
+      }
+    }
+    return std::nullopt;
+  }
+
+  /// The TCP at the end of the step's `phase` path against `target` (object pose * grasp).
+  Result grasp(int step, Phase phase, const Pose& target, int object) {
+    const JointPath& path =
+        phase == Phase::Transit ? plan_.steps[step].transit : plan_.steps[step].transfer;
+    const Pose tcp = robot_.tcpPose(path.back());
+    if (approxEqual(tcp, target, p_.tcp_tolerance)) return std::nullopt;
+    ValidationResult r = pathFailure(
+        Check::Grasp, step, phase, static_cast<int>(path.size()) - 1,
+        fmt::format("the {} configuration puts the TCP {} from {}'s grasp pose (tolerance {})",
+                    phase == Phase::Transit ? "pick" : "place", poseOffset(tcp, target),
+                    name(object), p_.tcp_tolerance));
+    r.object = object;
+    r.amount = poseError(tcp, target);
+    return r;
+  }
+
+  const Problem& problem_;
+  const Plan& plan_;
+  const ValidateParams& p_;
+  Robot robot_;
+  ValidationScene scene_;
+};
+
+}  // namespace
+
+const char* checkName(Check check) {
+  switch (check) {
+    case Check::None:
+      return "valid";
+    case Check::JointNames:
+      return "joint names";
+    case Check::Start:
+      return "start";
+    case Check::Goal:
+      return "goal";
+    case Check::ArrangementCollision:
+      return "arrangement collision";
+    case Check::ArrangementStability:
+      return "arrangement stability";
+    case Check::StepObjects:
+      return "step objects";
+    case Check::JointLimits:
+      return "joint limits";
+    case Check::Continuity:
+      return "continuity";
+    case Check::PathCollision:
+      return "path collision";
+    case Check::Grasp:
+      return "grasp";
+    case Check::Execution:
+      return "execution";
+  }
+  return "?";
+}
+
+ValidationResult validatePlan(const Problem& problem, const Plan& plan,
+                              const ValidateParams& params) {
+  return Validator(problem, plan, params).run();
+}
+
+}  // namespace sast

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <string>
+
+#include "sast/core/problem.h"
+#include "sast/planner/plan.h"
+
+namespace sast {
+
+/// Tolerances and resolutions of validatePlan(); each maps to a `sast validate` flag.
+struct ValidateParams {
+  /// m and rad: how closely poses that must agree do (arrangement 0 vs the start, the last vs
+  /// the goal, objects a step does not move).
+  double pose_tolerance = 1e-4;
+  /// m and rad: how closely the pick and place configurations put the TCP at object pose * grasp.
+  double tcp_tolerance = 1e-3;
+  /// rad (m for prismatic joints): widening of the joint limits, and how closely a path starts
+  /// where the previous one ends.
+  double joint_tolerance = 1e-6;
+  /// rad: the largest change of any joint between consecutive waypoints.
+  double max_joint_step = 0.2;
+  /// rad: the largest change of any joint between configurations checked for collision along a
+  /// straight segment between waypoints.
+  double resolution = 0.005;
+  /// m: a penetration of an object up to this depth is contact, not collision.
+  double contact_tolerance = 1e-3;
+  /// Whether to replay the plan in the physics simulator after the static checks.
+  bool execute = true;
+  /// rad/s: speed of the fastest-moving joint in the replay.
+  double execution_speed = 1.0;
+  /// m: the largest displacement (of any corner of its bounding box) allowed, during the
+  /// replay, of an object that is not held.
+  double execution_tolerance = 0.01;
+};
+
+/// The check that found a plan invalid.
+enum class Check {
+  None,                  ///< the plan is valid
+  JointNames,            ///< joint_names differ from the robot's arm joints
+  Start,                 ///< arrangement 0 is not the problem's start
+  Goal,                  ///< the last arrangement is not the problem's goal
+  ArrangementCollision,  ///< objects of an arrangement intersect each other or an obstacle
+  ArrangementStability,  ///< an arrangement is not statically stable (Definition 2)
+  StepObjects,           ///< a step does not move exactly its own object
+  JointLimits,           ///< a waypoint outside the robot's joint limits
+  Continuity,            ///< a path starts away from where the arm is, or jumps
+  PathCollision,         ///< the arm or the held object collides along a path
+  Grasp,                 ///< the pick or place configuration does not put the TCP at the grasp
+  Execution,             ///< replaying the plan in physics moves an object that is not held
+};
+
+/// The name of a check, as `sast validate` prints it ("path collision").
+const char* checkName(Check check);
+
+/// A phase of a step.
+enum class Phase { None, Transit, Transfer };
+
+/// The outcome of validatePlan(): valid, or where and why the first check failed.
+struct ValidationResult {
+  bool valid = true;
+  Check check = Check::None;
+  int arrangement = -1;       ///< the failing arrangement (arrangement checks)
+  int step = -1;              ///< the failing step (step, path, grasp and execution checks)
+  Phase phase = Phase::None;  ///< the failing path of the step
+  int waypoint = -1;          ///< the failing waypoint, or the start of the failing segment
+  int object = -1;            ///< the object concerned (stability, step, execution checks)
+  double amount = 0;          ///< how far off: displacement, distance or angle, joint value
+  std::string message;        ///< one line naming all of the above, e.g. what collided
+};
+
+/// Checks `plan` for `problem`, independently of the planner's own checks: every arrangement
+/// collision-free and stable, the first the start and the last the goal; each step moves exactly
+/// its object from its pose in arrangement k to that in k+1; TRANSIT and TRANSFER waypoints
+/// within the joint limits, continuous, collision-free along their straight segments (the held
+/// object attached to the TCP), the pick and place configurations at the grasp; then (when
+/// params.execute) a replay in physics where no object but the held one may move. Stops at the
+/// first failure. Throws InputError when the plan does not fit the problem (sizes, indices).
+ValidationResult validatePlan(const Problem& problem, const Plan& plan,
+                              const ValidateParams& params = {});
+
+}  // namespace sast

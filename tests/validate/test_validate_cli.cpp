@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `sast validate` as a user runs it: exit 0 valid, 1 invalid with the first failure, 2 malformed.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "hand_plan.h"
+#include "sast/core/problem_io.h"
+#include "sast/io/plan_io.h"
+
+namespace sast {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kProblem = std::string(SAST_TEST_DATA) + "/validate_cubes.yaml";
+
+class ValidateCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sast-validate-cli-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  const Problem& problem() const {
+    static const Problem p = loadProblem(kProblem);
+    return p;
+  }
+  Plan plan() const {
+    Arrangement middle = problem().start();
+    middle[1] = problem().goal()[1];
+    return test::handPlan(problem(), {problem().start(), middle, problem().goal()});
+  }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  /// Runs `sast validate ARGS`; sets out_ and err_, returns the exit status.
+  int validate(const std::string& args) {
+    const std::string out = (dir_ / "out").string(), err = (dir_ / "err").string();
+    const int raw = std::system(
+        (std::string(SAST_EXECUTABLE) + " validate " + args + " >" + out + " 2>" + err).c_str());
+    const auto slurp = [](const std::string& path) {
+      std::stringstream ss;
+      ss << std::ifstream(path).rdbuf();
+      return ss.str();
+    };
+    out_ = slurp(out);
+    err_ = slurp(err);
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+
+  fs::path dir_;
+  std::string out_, err_;
+};
+
+TEST_F(ValidateCli, AcceptsAValidPlan) {
+  const std::string path = (dir_ / "plan.json").string();
+  savePlan(plan(), problem(), path);
+  EXPECT_EQ(validate(kProblem + " " + path), 0) << out_ << err_;
+  EXPECT_EQ(out_, "valid: 2 steps\n");
+  EXPECT_EQ(validate(kProblem + " " + path + " --no-execute"), 0) << out_ << err_;
+  EXPECT_EQ(out_, "valid: 2 steps (not executed)\n");
+}
+
+TEST_F(ValidateCli, PrintsTheFirstFailureOfAnInvalidPlan) {
+  Plan p = plan();
+  p.steps[1].transit[0][1] += 0.05;
+  p.steps[1].transfer[3][0] += 0.05;  // a later failure, not reported
+  const std::string path = (dir_ / "plan.json").string();
+  savePlan(p, problem(), path);
+  EXPECT_EQ(validate(kProblem + " " + path), 1) << out_ << err_;
+  EXPECT_EQ(out_.rfind("invalid: continuity: step 1 transit waypoint 0: ", 0), 0u) << out_;
+  EXPECT_EQ(out_.find('\n'), out_.size() - 1) << "one line: " << out_;
+}
+
+TEST_F(ValidateCli, MalformedInputIsStatus2WithTheFileAndKey) {
+  std::string text = planToJson(plan(), problem());
+  text.replace(text.find("\"object\": \"c1\""), 14, "\"object\": \"c7\"");
+  const std::string bad = write("bad.json", text);
+  EXPECT_EQ(validate(kProblem + " " + bad), 2);
+  EXPECT_NE(err_.find(bad + ": steps[0].object: no object named 'c7'"), std::string::npos) << err_;
+  EXPECT_TRUE(out_.empty()) << out_;
+
+  EXPECT_EQ(validate(kProblem + " " + (dir_ / "missing.json").string()), 2);
+  EXPECT_NE(err_.find("missing.json: cannot open file"), std::string::npos) << err_;
+
+  const std::string good = write("plan.json", planToJson(plan(), problem()));
+  EXPECT_EQ(validate(kProblem + " " + good + " --resolution -1"), 2);
+  EXPECT_EQ(validate(kProblem), 2);
+}
+
+}  // namespace
+}  // namespace sast
