@@ -68,6 +68,7 @@ TEST_F(ValidateCli, AcceptsAValidPlan) {
   savePlan(plan(), problem(), path);
   EXPECT_EQ(validate(kProblem + " " + path), 0) << out_ << err_;
   EXPECT_EQ(out_, "valid: 2 steps\n");
+  EXPECT_EQ(err_, "") << "a valid plan passes quietly";
   EXPECT_EQ(validate(kProblem + " " + path + " --no-execute"), 0) << out_ << err_;
   EXPECT_EQ(out_, "valid: 2 steps (not executed)\n");
 }
