@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-target_sources(sast PRIVATE plan_io.cpp html_view.cpp)
+target_sources(sast PRIVATE plan_io.cpp html_view.cpp bench_log.cpp)
 
 # The HTML replay's viewer (web/): bundled with three.js by esbuild at build time and compiled
 # into the library as a string, so that `sast view` needs neither Node.js nor a network.

@@ -1,0 +1,381 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sast/io/bench_log.h"
+
+#include <fmt/format.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
+#include <ompl/util/String.h>
+#include <ompl/util/Time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace sast {
+
+namespace {
+
+/// Text between "<<<|" and "|>>>": the closing marker must start a line of its own.
+std::string multiline(const std::string& text) {
+  if (text.empty() || text.back() == '\n') return text;
+  return text + "\n";
+}
+
+std::string boolean(bool value) { return value ? "1" : "0"; }
+
+/// The properties of one run, keyed "name TYPE" as in ompl::tools::Benchmark::RunProperties.
+std::map<std::string, std::string> runProperties(const BenchRun& run) {
+  std::map<std::string, std::string> p;
+  p["problem STRING"] = run.problem;
+  p["seed INTEGER"] = std::to_string(run.seed);
+  p["status ENUM"] = std::to_string(static_cast<int>(run.status));
+  p["time REAL"] = ompl::toString(run.stats.solve_time);
+  p["solved BOOLEAN"] = boolean(run.solved);
+  p["nodes INTEGER"] = std::to_string(run.stats.nodes);
+  p["stability checks INTEGER"] = std::to_string(run.stats.stability_checks);
+  p["motion plans INTEGER"] = std::to_string(run.stats.motion_plans);
+  if (run.solved) {
+    p["feasible BOOLEAN"] = boolean(run.feasible);
+    p["raw length INTEGER"] = std::to_string(run.stats.raw_length);
+    p["length INTEGER"] = std::to_string(run.stats.length);
+    p["simplify time REAL"] = ompl::toString(run.stats.simplify_time);
+  }
+  for (const auto& [activity, seconds] : run.profile) {
+    p[activity + " time REAL"] = ompl::toString(seconds);
+  }
+  return p;
+}
+
+}  // namespace
+
+MachineInfo thisMachine() {
+  MachineInfo m;
+  m.host = ompl::machine::getHostname();
+  m.cpu_info = ompl::machine::getCPUInfo();
+  m.cores = std::thread::hardware_concurrency();
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (line.rfind("model name", 0) != 0) continue;
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    m.cpu_model = line.substr(line.find_first_not_of(" \t", colon + 1));
+    break;
+  }
+  if (m.cpu_model.empty()) m.cpu_model = "unknown CPU";
+  return m;
+}
+
+// The layout of ompl::tools::Benchmark::saveResultsToStream (OMPL 1.5), which
+// ompl_benchmark_statistics parses line by line.
+std::string benchLogText(const BenchExperiment& e) {
+  std::ostringstream out;
+  out << e.version << "\n";
+  out << "Experiment " << (e.name.empty() ? "NO_NAME" : e.name) << "\n";
+  out << e.parameters.size() << " experiment properties\n";
+  for (const auto& [key, value] : e.parameters) out << key << " = " << value << "\n";
+  out << "Running on " << (e.machine.host.empty() ? "UNKNOWN" : e.machine.host) << "\n";
+  out << "Starting at " << ompl::time::as_string(e.start) << "\n";
+  out << "<<<|\n" << multiline(e.setup) << "|>>>\n";
+  out << "<<<|\n" << multiline(e.machine.cpu_info) << "|>>>\n";
+  out << e.seed << " is the random seed\n";
+  out << ompl::toString(e.timeout) << " seconds per run\n";
+  out << "0 MB per run\n";  // no memory limit
+  out << e.trials << " runs per planner\n";
+  out << ompl::toString(e.total_time) << " seconds spent to collect the data\n";
+  out << "1 enum type\n";
+  out << "status";
+  for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i) {
+    out << '|'
+        << ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i))
+               .asString();
+  }
+  out << "\n";
+  out << e.planners.size() << " planners\n";
+  for (const BenchPlanner& planner : e.planners) {
+    out << planner.name << "\n";
+    out << planner.settings.size() << " common properties\n";
+    for (const auto& [key, value] : planner.settings) out << key << " = " << value << "\n";
+
+    std::vector<std::map<std::string, std::string>> runs;
+    std::set<std::string> names;  // sorted, as OMPL sorts them
+    for (const BenchRun& run : planner.runs) {
+      runs.push_back(runProperties(run));
+      for (const auto& property : runs.back()) names.insert(property.first);
+    }
+    out << names.size() << " properties for each run\n";
+    for (const std::string& name : names) out << name << "\n";
+    out << runs.size() << " runs\n";
+    for (const auto& run : runs) {
+      for (const std::string& name : names) {
+        const auto it = run.find(name);
+        if (it != run.end()) out << it->second;
+        out << "; ";
+      }
+      out << "\n";
+    }
+    out << ".\n";
+  }
+  return out.str();
+}
+
+MeanSe meanAndStandardError(const std::vector<double>& values) {
+  MeanSe r;
+  r.n = values.size();
+  if (r.n == 0) return r;
+  double sum = 0;
+  for (const double v : values) sum += v;
+  r.mean = sum / static_cast<double>(r.n);
+  if (r.n < 2) return r;
+  double squares = 0;
+  for (const double v : values) squares += (v - r.mean) * (v - r.mean);
+  r.se = std::sqrt(squares / static_cast<double>(r.n - 1)) / std::sqrt(static_cast<double>(r.n));
+  return r;
+}
+
+namespace {
+
+/// "mean (se)" with `decimals` places; the paper prints a standard error of 0 as "(0)".
+std::string cell(const MeanSe& m, int decimals) {
+  if (m.n == 0) return "–";
+  const std::string mean = fmt::format("{:.{}f}", m.mean, decimals);
+  if (m.n < 2) return mean + " (–)";
+  if (m.se == 0) return mean + " (0)";
+  return fmt::format("{} ({:.{}f})", mean, m.se, decimals);
+}
+
+/// The paper's results (Tables I-III) for one family, as printed there.
+struct PaperColumn {
+  const char* family;
+  const char *success, *time, *length, *nodes;
+  const char *simplify_time, *simplified_length, *improvement;
+  const char *feasible_checked, *feasible_unchecked;
+};
+
+constexpr PaperColumn kPaper[] = {
+    {"reverse", "0.96 (0.03)", "16.5 (0.9)", "25.6 (0.7)", "44.1 (2.4)", "26.5 (1.4)", "12.1 (0.1)",
+     "51.5 (1.2)", "1.00 (0)", "0.60 (0.07)"},
+    {"transform", "0.96 (0.03)", "55.0 (5.6)", "23.7 (0.8)", "86.2 (9.6)", "41.8 (2.7)",
+     "12.0 (0.1)", "46.8 (1.7)", "1.00 (0)", "0.42 (0.07)"},
+    {"rotate", "1.00 (0)", "61.5 (6.6)", "15.2 (0.5)", "57.4 (6.0)", "28.0 (2.0)", "8.0 (0.1)",
+     "44.9 (1.7)", "1.00 (0)", "0.56 (0.07)"},
+};
+
+const PaperColumn* paperColumn(const std::string& column) {
+  for (const PaperColumn& p : kPaper) {
+    if (column == p.family) return &p;
+  }
+  return nullptr;
+}
+
+/// A Markdown table: one column per summary column (each of the paper's families followed by
+/// the paper's value), one row per metric.
+class Table {
+ public:
+  explicit Table(const std::vector<std::string>& columns) : columns_(columns) {
+    header_ = "| |";
+    rule_ = "|---|";
+    for (const std::string& c : columns_) {
+      header_ += " " + c + " |";
+      rule_ += "---|";
+      if (paperColumn(c)) {
+        header_ += " " + c + " (paper) |";
+        rule_ += "---|";
+      }
+    }
+  }
+  /// A row: `ours(column)` for each column, `paper(p)` next to the paper's families.
+  void row(const std::string& label, const std::function<std::string(const std::string&)>& ours,
+           const std::function<std::string(const PaperColumn&)>& paper = {}) {
+    std::string line = "| " + label + " |";
+    for (const std::string& c : columns_) {
+      line += " " + ours(c) + " |";
+      if (const PaperColumn* p = paperColumn(c)) line += " " + (paper ? paper(*p) : "") + " |";
+    }
+    rows_.push_back(line);
+  }
+  std::string text() const {
+    std::string t = header_ + "\n" + rule_ + "\n";
+    for (const std::string& r : rows_) t += r + "\n";
+    return t;
+  }
+
+ private:
+  std::vector<std::string> columns_;
+  std::string header_, rule_;
+  std::vector<std::string> rows_;
+};
+
+/// The runs of the variant with (or without) motion checks in `column`.
+std::vector<const BenchRun*> runsOf(const BenchExperiment& e, const std::string& column,
+                                    bool motion_checks) {
+  std::vector<const BenchRun*> runs;
+  for (const BenchPlanner& p : e.planners) {
+    if (p.column != column || p.motion_checks != motion_checks) continue;
+    for (const BenchRun& r : p.runs) runs.push_back(&r);
+  }
+  return runs;
+}
+
+/// Mean and standard error of `value` over the runs that pass `filter`.
+MeanSe over(const std::vector<const BenchRun*>& runs,
+            const std::function<bool(const BenchRun&)>& filter,
+            const std::function<double(const BenchRun&)>& value) {
+  std::vector<double> values;
+  for (const BenchRun* r : runs) {
+    if (filter(*r)) values.push_back(value(*r));
+  }
+  return meanAndStandardError(values);
+}
+
+bool any(const BenchRun&) { return true; }
+bool solved(const BenchRun& r) { return r.solved; }
+bool feasible(const BenchRun& r) { return r.solved && r.feasible; }
+bool simplified(const BenchRun& r) { return feasible(r) && r.stats.raw_length > 0; }
+
+/// A row of Tables I-III: mean (se) of `value` over the runs that pass `filter`.
+struct Metric {
+  const char* label;
+  bool (*filter)(const BenchRun&);
+  double (*value)(const BenchRun&);
+  int decimals;
+  const char* PaperColumn::*paper;  ///< the paper's value, for the variant it ran
+};
+
+const Metric kPlanning[] = {
+    {"Success Rate", any, [](const BenchRun& r) { return r.solved ? 1.0 : 0.0; }, 2,
+     &PaperColumn::success},
+    {"Solve Time (s)", solved, [](const BenchRun& r) { return r.stats.solve_time; }, 1,
+     &PaperColumn::time},
+    {"Solution Length", solved, [](const BenchRun& r) { return double(r.stats.raw_length); }, 1,
+     &PaperColumn::length},
+    {"Num. Nodes", solved, [](const BenchRun& r) { return double(r.stats.nodes); }, 1,
+     &PaperColumn::nodes},
+};
+
+const Metric kSimplification[] = {
+    {"Simplify Time (s)", feasible, [](const BenchRun& r) { return r.stats.simplify_time; }, 1,
+     &PaperColumn::simplify_time},
+    {"Simplified Solution Length", feasible,
+     [](const BenchRun& r) { return double(r.stats.length); }, 1, &PaperColumn::simplified_length},
+    {"Improvement (%)", simplified,
+     [](const BenchRun& r) {
+       return 100.0 * (r.stats.raw_length - r.stats.length) / r.stats.raw_length;
+     },
+     1, &PaperColumn::improvement},
+};
+
+/// The row of `metric` over the runs of one variant; the paper's value only beside the
+/// variant the paper ran (with motion checks) unless `paper_always`.
+void addRow(Table& table, const BenchExperiment& e, bool checks, const Metric& m,
+            bool paper_always = false) {
+  table.row(
+      m.label,
+      [&](const std::string& c) {
+        return cell(over(runsOf(e, c, checks), m.filter, m.value), m.decimals);
+      },
+      [&](const PaperColumn& p) { return checks || paper_always ? p.*m.paper : ""; });
+}
+
+std::string variantName(bool checks) {
+  return checks ? "with motion checks" : "without motion checks";
+}
+
+}  // namespace
+
+std::string benchSummaryMarkdown(const BenchExperiment& e) {
+  std::vector<std::string> columns;
+  bool variants[2] = {false, false};  // [motion_checks]
+  std::vector<std::string> activities;
+  for (const BenchPlanner& p : e.planners) {
+    if (std::find(columns.begin(), columns.end(), p.column) == columns.end()) {
+      columns.push_back(p.column);
+    }
+    variants[p.motion_checks ? 1 : 0] = true;
+    for (const BenchRun& r : p.runs) {
+      for (const auto& a : r.profile) {
+        if (std::find(activities.begin(), activities.end(), a.first) == activities.end()) {
+          activities.push_back(a.first);
+        }
+      }
+    }
+  }
+  std::vector<bool> ran;  // the variants run, with motion checks first
+  for (const bool checks : {true, false}) {
+    if (variants[checks ? 1 : 0]) ran.push_back(checks);
+  }
+
+  std::string md = "# sast bench: summary\n\n";
+  md += fmt::format("- Machine: {}, {} logical cores (host {})\n", e.machine.cpu_model,
+                    e.machine.cores, e.machine.host);
+  md += fmt::format("- Runs: {} trials per column, timeout {} s, {} sampler thread{}, seed {}\n",
+                    e.trials, ompl::toString(e.timeout), e.threads, e.threads == 1 ? "" : "s",
+                    e.seed);
+  md += fmt::format("- Started {}, {:.0f} s in all; {}\n\n", ompl::time::as_string(e.start),
+                    e.total_time, e.version);
+  md +=
+      "Each cell: mean (standard error = sample standard deviation / sqrt(n)), as in the "
+      "paper; \"–\" where there is no run to average. The paper's numbers (50 trials, 300 s, "
+      "AMD 5900x, 6 threads) stand next to its families.\n";
+
+  for (const bool checks : ran) {
+    Table planning(columns);
+    for (const Metric& m : kPlanning) addRow(planning, e, checks, m);
+    planning.row(
+        "Runs", [&](const std::string& c) { return std::to_string(runsOf(e, c, checks).size()); },
+        [checks](const PaperColumn&) { return checks ? "50" : ""; });
+    md += "\n## Table I: planning, " + variantName(checks) + "\n\n";
+    md += "Solve time, solution length (moves, before simplification) and nodes: solved runs.\n\n";
+    md += planning.text();
+
+    Table simplification(columns);
+    for (const Metric& m : kSimplification) addRow(simplification, e, checks, m);
+    md += "\n## Table II: simplification, " + variantName(checks) + "\n\n";
+    md +=
+        "Over solved runs whose motions are feasible; improvement = share of the moves "
+        "removed.\n\n";
+    md += simplification.text();
+  }
+
+  if (variants[0]) {
+    Table feasibility(columns);
+    for (const bool checks : ran) {
+      const Metric m{checks ? "w/ Motion Checks" : "w/o Motion Checks", solved,
+                     [](const BenchRun& r) { return r.feasible ? 1.0 : 0.0; }, 2,
+                     checks ? &PaperColumn::feasible_checked : &PaperColumn::feasible_unchecked};
+      addRow(feasibility, e, checks, m, true);
+    }
+    md += "\n## Table III: feasibility of solutions\n\n";
+    md += "Share of solved runs whose TRANSIT and TRANSFER motions could all be planned.\n\n";
+    md += feasibility.text();
+  }
+
+  for (const bool checks : ran) {
+    if (activities.empty()) break;
+    Table profile(columns);
+    auto seconds = [&](const std::string& c, const std::function<double(const BenchRun&)>& f) {
+      return cell(over(runsOf(e, c, checks), any, f), 2);
+    };
+    for (const std::string& a : activities) {
+      profile.row(a, [&](const std::string& c) {
+        return seconds(c, [&a](const BenchRun& r) {
+          for (const auto& p : r.profile) {
+            if (p.first == a) return p.second;
+          }
+          return 0.0;
+        });
+      });
+    }
+    profile.row("solve time", [&](const std::string& c) {
+      return seconds(c, [](const BenchRun& r) { return r.stats.solve_time; });
+    });
+    md += "\n## Where the time goes, " + variantName(checks) + "\n\n";
+    md += "Mean seconds per run (all runs) in each activity of the search.\n\n";
+    md += profile.text();
+  }
+  return md;
+}
+
+}  // namespace sast

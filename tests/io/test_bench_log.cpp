@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The benchmark log, parsed by OMPL's own ompl_benchmark_statistics into SQLite, and the
+// summary's numbers on known inputs.
+#include <gtest/gtest.h>
+#include <ompl/util/Time.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sast/core/problem_io.h"
+#include "sast/io/bench_log.h"
+
+namespace sast {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Runs a shell command; its stdout, or "" and a test failure when it exits with non-zero status.
+std::string run(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) {
+    ADD_FAILURE() << "cannot run " << command;
+    return out;
+  }
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  const int status = pclose(pipe);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << out;
+  return out;
+}
+
+BenchRun makeRun(const std::string& problem, std::uint64_t seed, bool solved, double time,
+                 int raw_length, int length, int nodes) {
+  BenchRun r;
+  r.problem = problem;
+  r.seed = seed;
+  r.solved = solved;
+  r.feasible = solved;
+  r.status =
+      solved ? ompl::base::PlannerStatus::EXACT_SOLUTION : ompl::base::PlannerStatus::TIMEOUT;
+  r.stats.solve_time = time;
+  r.stats.simplify_time = solved ? time / 2 : 0;
+  r.stats.raw_length = raw_length;
+  r.stats.length = length;
+  r.stats.nodes = nodes;
+  r.stats.stability_checks = static_cast<std::size_t>(10 * nodes);
+  r.stats.motion_plans = static_cast<std::size_t>(3 * nodes);
+  r.profile = {{"stability", time * 0.5}, {"motion", time * 0.25}};
+  return r;
+}
+
+/// Two families, the ablation on one of them; known numbers.
+BenchExperiment sampleExperiment() {
+  BenchExperiment e;
+  e.name = "sample";
+  e.version = "sast version 0.1.0";
+  e.parameters = {{"threads INTEGER", "2"}, {"simplify BOOLEAN", "1"}};
+  e.setup = "a synthetic experiment\nof two lines";
+  e.machine = {"testhost", "Test CPU", 4, "Model name: Test CPU\n"};
+  e.start = std::chrono::system_clock::from_time_t(1700000000);
+  e.seed = 7;
+  e.timeout = 300;
+  e.trials = 4;
+  e.threads = 2;
+  e.total_time = 123.5;
+
+  BenchPlanner reverse{"SAST reverse", "reverse", true, {{"time_limit", "300"}}, {}};
+  reverse.runs = {makeRun("reverse-seed7", 7, true, 1.0, 20, 12, 40),
+                  makeRun("reverse-seed8", 8, true, 2.0, 30, 12, 50),
+                  makeRun("reverse-seed9", 9, true, 3.0, 24, 12, 60),
+                  makeRun("reverse-seed10", 10, false, 300.0, 0, 0, 70)};
+  BenchPlanner ablation{"SAST reverse w/o motion checks", "reverse", false, {}, {}};
+  ablation.runs = {makeRun("reverse-seed7", 7, true, 0.5, 20, 12, 10),
+                   makeRun("reverse-seed8", 8, true, 0.7, 22, 22, 12)};
+  ablation.runs[1].feasible = false;
+  BenchPlanner custom{"SAST my-problem", "my-problem", true, {}, {}};
+  custom.runs = {makeRun("my-problem", 7, true, 4.0, 2, 2, 3)};
+  e.planners = {reverse, ablation, custom};
+  return e;
+}
+
+class BenchLog : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("sast-bench-log-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Writes the log, parses it with ompl_benchmark_statistics into a database; its path.
+  fs::path parse(const BenchExperiment& e) const {
+    const fs::path log = dir_ / "bench.log", db = dir_ / "bench.db";
+    writeFileAtomically(log.string(), benchLogText(e));
+    run("'" OMPL_BENCHMARK_STATISTICS "' '" + log.string() + "' -d '" + db.string() + "' 2>&1");
+    return db;
+  }
+
+  /// Rows of an SQL query, one line each, columns separated by '|'.
+  static std::string query(const fs::path& db, const std::string& sql) {
+    return run("'" SQLITE3 "' -separator '|' '" + db.string() + "' \"" + sql + "\"");
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(BenchLog, OmplBenchmarkStatisticsParsesEveryRun) {
+  const fs::path db = parse(sampleExperiment());
+  EXPECT_EQ(query(db,
+                  "SELECT name, version, hostname, seed, timelimit, runcount, totaltime, date, "
+                  "threads, simplify FROM experiments"),
+            "sample|sast 0.1.0|testhost|7|300.0|4|123.5|" +
+                ompl::time::as_string(std::chrono::system_clock::from_time_t(1700000000)) +
+                "|2|1\n");
+  EXPECT_EQ(query(db, "SELECT setup, cpuinfo FROM experiments"),
+            "a synthetic experiment\nof two lines\n|Model name: Test CPU\n\n");
+  EXPECT_EQ(query(db, "SELECT id, name, settings FROM plannerConfigs ORDER BY id"),
+            "1|SAST reverse|time_limit = 300\n;\n2|SAST reverse w/o motion checks|\n"
+            "3|SAST my-problem|\n");
+  EXPECT_EQ(query(db,
+                  "SELECT plannerid, problem, seed, status, solved, feasible, time, "
+                  "simplify_time, raw_length, length, nodes, stability_checks, motion_plans, "
+                  "stability_time, motion_time FROM runs ORDER BY id"),
+            "1|reverse-seed7|7|6|1|1|1.0|0.5|20|12|40|400|120|0.5|0.25\n"
+            "1|reverse-seed8|8|6|1|1|2.0|1.0|30|12|50|500|150|1.0|0.5\n"
+            "1|reverse-seed9|9|6|1|1|3.0|1.5|24|12|60|600|180|1.5|0.75\n"
+            "1|reverse-seed10|10|4|0||300.0||||70|700|210|150.0|75.0\n"
+            "2|reverse-seed7|7|6|1|1|0.5|0.25|20|12|10|100|30|0.25|0.125\n"
+            "2|reverse-seed8|8|6|1|0|0.7|0.35|22|22|12|120|36|0.35|0.175\n"
+            "3|my-problem|7|6|1|1|4.0|2.0|2|2|3|30|9|2.0|1.0\n");
+  EXPECT_EQ(query(db,
+                  "SELECT value, description FROM enums WHERE name = 'status' AND value IN "
+                  "(4, 6) ORDER BY value"),
+            "4|Timeout\n6|Exact solution\n");
+}
+
+TEST_F(BenchLog, APlannerWithoutRunsStillParses) {
+  BenchExperiment e = sampleExperiment();
+  e.planners[1].runs.clear();
+  const fs::path db = parse(e);
+  EXPECT_EQ(query(db, "SELECT plannerid, count(*) FROM runs GROUP BY plannerid"), "1|4\n3|1\n");
+}
+
+TEST(MeanAndStandardError, SampleStandardDeviationOverRootN) {
+  const MeanSe m = meanAndStandardError({1, 2, 3, 4});
+  EXPECT_EQ(m.n, 4u);
+  EXPECT_DOUBLE_EQ(m.mean, 2.5);
+  EXPECT_DOUBLE_EQ(m.se, std::sqrt(5.0 / 3.0) / 2.0);  // s^2 = 5/3, n = 4
+  const MeanSe rate = meanAndStandardError({1, 1, 1, 0});
+  EXPECT_DOUBLE_EQ(rate.mean, 0.75);
+  EXPECT_DOUBLE_EQ(rate.se, 0.25);  // s^2 = 0.75 / 3
+  EXPECT_EQ(meanAndStandardError({}).n, 0u);
+  EXPECT_DOUBLE_EQ(meanAndStandardError({5}).se, 0.0);
+}
+
+/// The line of `md` that starts with `prefix`, after the line `after`.
+std::string line(const std::string& md, const std::string& after, const std::string& prefix) {
+  std::size_t at = md.find(after);
+  if (at == std::string::npos) return "no '" + after + "'";
+  at = md.find("\n" + prefix, at);
+  if (at == std::string::npos) return "no '" + prefix + "' after '" + after + "'";
+  return md.substr(at + 1, md.find('\n', at + 1) - at - 1);
+}
+
+TEST(BenchSummary, PaperTablesWithMeanAndStandardError) {
+  const std::string md = benchSummaryMarkdown(sampleExperiment());
+  const std::string t1 = "## Table I: planning, with motion checks";
+  EXPECT_EQ(line(md, t1, "| |"), "| | reverse | reverse (paper) | my-problem |");
+  // Solved: 3 of 4; times 1, 2, 3 (s = 1); raw lengths 20, 30, 24; nodes 40, 50, 60.
+  EXPECT_EQ(line(md, t1, "| Success Rate"),
+            "| Success Rate | 0.75 (0.25) | 0.96 (0.03) | 1.00 (–) |");
+  EXPECT_EQ(line(md, t1, "| Solve Time (s)"),
+            "| Solve Time (s) | 2.0 (0.6) | 16.5 (0.9) | 4.0 (–) |");
+  EXPECT_EQ(line(md, t1, "| Solution Length"),
+            "| Solution Length | 24.7 (2.9) | 25.6 (0.7) | 2.0 (–) |");
+  EXPECT_EQ(line(md, t1, "| Num. Nodes"), "| Num. Nodes | 50.0 (5.8) | 44.1 (2.4) | 3.0 (–) |");
+  EXPECT_EQ(line(md, t1, "| Runs"), "| Runs | 4 | 50 | 1 |");
+
+  const std::string t2 = "## Table II: simplification, with motion checks";
+  EXPECT_EQ(line(md, t2, "| Simplify Time (s)"),
+            "| Simplify Time (s) | 1.0 (0.3) | 26.5 (1.4) | 2.0 (–) |");
+  EXPECT_EQ(line(md, t2, "| Simplified Solution Length"),
+            "| Simplified Solution Length | 12.0 (0) | 12.1 (0.1) | 2.0 (–) |");
+  // 100 * (8/20, 18/30, 12/24) = 40, 60, 50.
+  EXPECT_EQ(line(md, t2, "| Improvement (%)"),
+            "| Improvement (%) | 50.0 (5.8) | 51.5 (1.2) | 0.0 (–) |");
+
+  // Without motion checks: 2 of 2 solved, one feasible; only the feasible one simplified.
+  const std::string t1b = "## Table I: planning, without motion checks";
+  EXPECT_EQ(line(md, t1b, "| Success Rate"), "| Success Rate | 1.00 (0) |  | – |");
+  const std::string t2b = "## Table II: simplification, without motion checks";
+  EXPECT_EQ(line(md, t2b, "| Simplified Solution Length"),
+            "| Simplified Solution Length | 12.0 (–) |  | – |");
+
+  const std::string t3 = "## Table III: feasibility of solutions";
+  EXPECT_EQ(line(md, t3, "| w/ Motion Checks"),
+            "| w/ Motion Checks | 1.00 (0) | 1.00 (0) | 1.00 (–) |");
+  EXPECT_EQ(line(md, t3, "| w/o Motion Checks"),
+            "| w/o Motion Checks | 0.50 (0.50) | 0.60 (0.07) | – |");
+
+  // Profile over all runs: stability = time / 2 = 0.5, 1, 1.5, 150.
+  const std::string profile = "## Where the time goes, with motion checks";
+  EXPECT_EQ(line(md, profile, "| stability"), "| stability | 38.25 (37.25) |  | 2.00 (–) |");
+
+  EXPECT_NE(md.find("Test CPU, 4 logical cores (host testhost)"), std::string::npos) << md;
+  EXPECT_NE(md.find("4 trials per column, timeout 300 s, 2 sampler threads, seed 7"),
+            std::string::npos)
+      << md;
+}
+
+}  // namespace
+}  // namespace sast
