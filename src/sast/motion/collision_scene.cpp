@@ -1,0 +1,326 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sast/motion/collision_scene.h"
+
+#include <dart/collision/CollisionFilter.hpp>
+#include <dart/collision/CollisionGroup.hpp>
+#include <dart/collision/CollisionObject.hpp>
+#include <dart/collision/CollisionOption.hpp>
+#include <dart/collision/CollisionResult.hpp>
+#include <dart/collision/fcl/FCLCollisionDetector.hpp>
+#include <dart/dynamics/BodyNode.hpp>
+#include <dart/dynamics/BoxShape.hpp>
+#include <dart/dynamics/CapsuleShape.hpp>
+#include <dart/dynamics/CylinderShape.hpp>
+#include <dart/dynamics/Joint.hpp>
+#include <dart/dynamics/ShapeNode.hpp>
+#include <dart/dynamics/SimpleFrame.hpp>
+#include <dart/dynamics/Skeleton.hpp>
+#include <dart/dynamics/SphereShape.hpp>
+#include <iostream>
+#include <mutex>
+#include <random>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "sast/core/error.h"
+
+namespace sast {
+namespace {
+
+using dart::dynamics::Frame;
+using dart::dynamics::ShapePtr;
+using dart::dynamics::SimpleFrame;
+
+// FCL's primitive mode (exact boxes, spheres, cylinders instead of their meshes) logs a warning
+// on std::cerr when chosen; it is the mode we want, so the warning is swallowed.
+dart::collision::CollisionDetectorPtr makeDetector() {
+  static std::mutex mutex;
+  auto detector = dart::collision::FCLCollisionDetector::create();
+  std::lock_guard<std::mutex> lock(mutex);
+  std::streambuf* err = std::cerr.rdbuf(nullptr);
+  detector->setPrimitiveShapeType(dart::collision::FCLCollisionDetector::PRIMITIVE);
+  std::cerr.rdbuf(err);
+  return detector;
+}
+
+// The DART shape of a problem shape, every extent reduced by `shrink` on each side (kept at
+// least half the original extent).
+ShapePtr makeShape(const Shape& s, double shrink = 0.0) {
+  auto less = [shrink](double half) { return std::max(half - shrink, 0.5 * half); };
+  switch (s.type) {
+    case Shape::Type::Box:
+      return std::make_shared<dart::dynamics::BoxShape>(Eigen::Vector3d(
+          2 * less(s.size.x() / 2), 2 * less(s.size.y() / 2), 2 * less(s.size.z() / 2)));
+    case Shape::Type::Sphere:
+      return std::make_shared<dart::dynamics::SphereShape>(less(s.radius));
+    case Shape::Type::Cylinder:
+      return std::make_shared<dart::dynamics::CylinderShape>(less(s.radius),
+                                                             2 * less(s.length / 2));
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+struct CollisionScene::Impl {
+  // What a collision object of the group stands for.
+  struct Entry {
+    enum Part { Link, Obstacle, Object, Held } part;
+    int index;  ///< Link: rigid part of the robot; Obstacle, Object, Held: problem index
+    std::string name;
+  };
+
+  // Decides which pairs of the single group are checked (see the class comment).
+  struct Filter : dart::collision::CollisionFilter {
+    const Impl* scene = nullptr;
+    bool ignoresCollision(const dart::collision::CollisionObject* a,
+                          const dart::collision::CollisionObject* b) const override {
+      const Entry* x = &scene->entry(a);
+      const Entry* y = &scene->entry(b);
+      if (x->part > y->part) std::swap(x, y);
+      if (scene->calibrating) return scene->calibrationIgnores(*x, *y);
+      const int held = scene->held;
+      switch (x->part) {
+        case Entry::Link:
+          switch (y->part) {
+            case Entry::Link:
+              return !scene->self_checked[x->index][y->index];
+            case Entry::Obstacle:
+              return scene->mount[x->index][y->index];
+            case Entry::Object:
+              return y->index == held;
+            case Entry::Held:
+              return y->index != held || x->index == scene->hand_part;
+          }
+          return true;
+        case Entry::Obstacle:
+          return y->part != Entry::Held || y->index != held;
+        case Entry::Object:
+          return y->part != Entry::Held || y->index != held || x->index == held;
+        case Entry::Held:
+          return true;
+      }
+      return true;
+    }
+  };
+
+  Impl(const Problem& problem, Robot& r, double tolerance) : robot(r) {
+    detector = makeDetector();
+    group = detector->createCollisionGroup();
+    filter = std::make_shared<Filter>();
+    filter->scene = this;
+    // Contacts on, one at most: FCL 0.7's contact-free primitive tests miss overlaps of spheres
+    // and cylinders (measured: a sphere 1 cm from another of radius 4 cm "does not collide").
+    option = dart::collision::CollisionOption(true, 1, filter);
+    addRobot();
+    for (std::size_t i = 0; i < problem.obstacles().size(); ++i) {
+      const Obstacle& ob = problem.obstacles()[i];
+      auto f = std::make_shared<SimpleFrame>(Frame::World(), ob.name, ob.pose);
+      f->setShape(makeShape(ob.shape));
+      add(f.get(), {Entry::Obstacle, static_cast<int>(i), ob.name});
+      frames.push_back(f);
+    }
+    obstacles = problem.obstacles().size();
+    for (std::size_t i = 0; i < problem.objects().size(); ++i) {
+      const Object& obj = problem.objects()[i];
+      auto f = std::make_shared<SimpleFrame>(Frame::World(), obj.name);
+      f->setShape(makeShape(obj.shape));
+      add(f.get(), {Entry::Object, static_cast<int>(i), obj.name});
+      objects.push_back(f);
+      auto h = std::make_shared<SimpleFrame>(robot.tcpBody(), "held " + obj.name);
+      h->setShape(makeShape(obj.shape, tolerance));
+      add(h.get(), {Entry::Held, static_cast<int>(i), "held " + obj.name});
+      held_frames.push_back(h);
+    }
+    calibrate();
+  }
+
+  // Pairs that are part of the robot's build, not of its motion, found over kCalibrationSamples
+  // random configurations and never checked afterwards:
+  //  - two links that collide in every sample (MoveIt's "always in collision" pairs);
+  //  - an obstacle that the base, or the link turned only by the first arm joint, touches in any
+  //    sample: the robot is mounted on it (the table under the Panda's base, which its first
+  //    link's capsule reaches into).
+  // Each sample lists its colliding candidate pairs one binary check at a time.
+  void calibrate() {
+    constexpr int kCalibrationSamples = 100;
+    const int parts = static_cast<int>(self_checked.size());
+    stride = parts + static_cast<int>(obstacles);
+    std::vector<bool> near_base(parts);
+    for (int a = 0; a < parts; ++a)
+      near_base[a] = parent_part[a] < 0 || parent_part[parent_part[a]] < 0;
+    candidate.assign(parts * stride, false);
+    std::vector<bool> mounted(parts * stride, false);
+    for (int a = 0; a < parts; ++a)
+      for (int b = 0; b < stride; ++b)
+        candidate[a * stride + b] = b < parts ? a < b && self_checked[a][b] : near_base[a];
+    calibrating = true;
+    std::mt19937_64 rng(1);
+    for (int k = 0; k < kCalibrationSamples; ++k) {
+      JointVector q(robot.dof());
+      for (std::size_t i = 0; i < robot.dof(); ++i)
+        q[i] = std::uniform_real_distribution<double>(robot.lowerLimits()[i],
+                                                      robot.upperLimits()[i])(rng);
+      robot.setPositions(q);
+      seen.assign(candidate.size(), false);
+      dart::collision::CollisionResult result;
+      while (group->collide(option, &result)) {
+        const auto& c = result.getContact(0);
+        seen[pairKey(entry(c.collisionObject1), entry(c.collisionObject2))] = true;
+        result.clear();
+      }
+      for (int i = 0; i < parts * stride; ++i) {
+        if (i % stride < parts) {
+          candidate[i] = candidate[i] && seen[i];
+        } else if (seen[i]) {
+          mounted[i] = true;
+          candidate[i] = false;
+        }
+      }
+    }
+    calibrating = false;
+    mount.assign(parts, std::vector<bool>(obstacles, false));
+    for (int a = 0; a < parts; ++a)
+      for (int b = 0; b < stride; ++b) {
+        if (b < parts && candidate[a * stride + b]) self_checked[a][b] = self_checked[b][a] = false;
+        if (b >= parts) mount[a][b - parts] = mounted[a * stride + b];
+      }
+  }
+
+  // Calibration index of a robot-robot or robot-obstacle pair.
+  int pairKey(const Entry& x, const Entry& y) const {
+    const int parts = static_cast<int>(self_checked.size());
+    if (x.part == Entry::Obstacle) return y.index * stride + parts + x.index;
+    if (y.part == Entry::Obstacle) return x.index * stride + parts + y.index;
+    return std::min(x.index, y.index) * stride + std::max(x.index, y.index);
+  }
+
+  // During calibration: whether the pair is checked (candidates not yet seen in this sample).
+  bool calibrationIgnores(const Entry& x, const Entry& y) const {
+    if (x.part != Entry::Link || (y.part != Entry::Link && y.part != Entry::Obstacle)) return true;
+    const int key = pairKey(x, y);
+    return !candidate[key] || seen[key];
+  }
+
+  const Entry& entry(const dart::collision::CollisionObject* o) const {
+    return entries[index.at(o->getShapeFrame())];
+  }
+
+  void add(const dart::dynamics::ShapeFrame* frame, Entry e) {
+    index[frame] = entries.size();
+    entries.push_back(std::move(e));
+    group->addShapeFrame(frame);
+  }
+
+  // Splits the skeleton into rigid parts (bodies joined by joints that are not planned move
+  // together), decides which part pairs are checked, and adds every collision shape; capsules,
+  // which DART's FCL binding does not support, become a cylinder and two spheres.
+  void addRobot() {
+    auto skel = robot.skeleton();
+    std::unordered_set<const dart::dynamics::Joint*> arm;
+    for (const auto& name : robot.jointNames()) arm.insert(skel->getJoint(name));
+    const std::size_t n = skel->getNumBodyNodes();
+    std::vector<int> part(n, -1);
+    int parts = 0;
+    for (std::size_t i = 0; i < n; ++i) {  // DART orders body nodes parents first
+      const auto* body = skel->getBodyNode(i);
+      const auto* parent = body->getParentBodyNode();
+      if (parent && !arm.count(body->getParentJoint())) {
+        part[i] = part[parent->getIndexInSkeleton()];
+      } else {
+        part[i] = parts++;
+        parent_part.push_back(parent ? part[parent->getIndexInSkeleton()] : -1);
+      }
+    }
+    hand_part = part[robot.tcpBody()->getIndexInSkeleton()];
+    self_checked.assign(parts, std::vector<bool>(parts, false));
+    for (int a = 0; a < parts; ++a)
+      for (int b = 0; b < parts; ++b)
+        self_checked[a][b] = a != b && parent_part[a] != b && parent_part[b] != a;
+
+    for (std::size_t i = 0; i < n; ++i) {
+      auto* body = skel->getBodyNode(i);
+      const Entry e{Entry::Link, part[i], body->getName()};
+      for (auto* node : body->getShapeNodesWith<dart::dynamics::CollisionAspect>()) {
+        const auto* capsule =
+            dynamic_cast<const dart::dynamics::CapsuleShape*>(node->getShape().get());
+        if (!capsule) {
+          add(node, e);
+          continue;
+        }
+        const double r = capsule->getRadius(), h = capsule->getHeight();
+        auto cyl = std::make_shared<SimpleFrame>(node, node->getName() + " cylinder");
+        cyl->setShape(std::make_shared<dart::dynamics::CylinderShape>(r, h));
+        add(cyl.get(), e);
+        frames.push_back(cyl);
+        for (double end : {-0.5 * h, 0.5 * h}) {
+          Pose at = Pose::Identity();
+          at.translation().z() = end;
+          auto cap = std::make_shared<SimpleFrame>(node, node->getName() + " cap", at);
+          cap->setShape(std::make_shared<dart::dynamics::SphereShape>(r));
+          add(cap.get(), e);
+          frames.push_back(cap);
+        }
+      }
+    }
+  }
+
+  Robot& robot;
+  dart::collision::CollisionDetectorPtr detector;
+  std::unique_ptr<dart::collision::CollisionGroup> group;
+  std::shared_ptr<Filter> filter;
+  dart::collision::CollisionOption option;
+  std::vector<Entry> entries;
+  std::unordered_map<const dart::dynamics::ShapeFrame*, std::size_t> index;
+  std::vector<std::shared_ptr<SimpleFrame>> frames;  // obstacles and capsule replacements
+  std::vector<std::shared_ptr<SimpleFrame>> objects, held_frames;
+  std::vector<std::vector<bool>> self_checked;  // by rigid part
+  std::vector<std::vector<bool>> mount;         // by rigid part and obstacle: never checked
+  std::size_t obstacles = 0;
+  bool calibrating = false;     // the filter answers calibrationIgnores()
+  int stride = 0;               // calibration pair index: part * stride + (part | obstacle)
+  std::vector<bool> candidate;  // pairs colliding in every calibration sample so far
+  std::vector<bool> seen;       // pairs found colliding in the current sample
+  int hand_part = -1;
+  std::vector<int> parent_part;  // part reached through the arm joint at a part's root, or -1
+  int held = -1;
+  std::size_t checks = 0;
+};
+
+CollisionScene::CollisionScene(const Problem& problem, Robot& robot, double held_tolerance)
+    : impl_(std::make_unique<Impl>(problem, robot, held_tolerance)) {}
+
+CollisionScene::~CollisionScene() = default;
+
+void CollisionScene::setArrangement(const Arrangement& a) {
+  if (a.size() != impl_->objects.size())
+    throw InputError("arrangement: has " + std::to_string(a.size()) + " poses for " +
+                     std::to_string(impl_->objects.size()) + " objects");
+  for (std::size_t i = 0; i < a.size(); ++i) impl_->objects[i]->setRelativeTransform(a[i]);
+}
+
+void CollisionScene::setHeld(int o, const Pose& grasp) {
+  if (o < -1 || o >= static_cast<int>(impl_->objects.size()))
+    throw InputError("held object: index " + std::to_string(o) + " out of range");
+  impl_->held = o;
+  if (o >= 0)
+    impl_->held_frames[o]->setRelativeTransform(impl_->robot.tcpOffset() * grasp.inverse());
+}
+
+int CollisionScene::held() const { return impl_->held; }
+
+bool CollisionScene::valid(const JointVector& q, std::string* why) {
+  ++impl_->checks;
+  impl_->robot.setPositions(q);
+  dart::collision::CollisionResult result;
+  if (!impl_->group->collide(impl_->option, &result)) return true;
+  if (why && result.getNumContacts() > 0) {
+    const auto& c = result.getContact(0);
+    *why = impl_->entry(c.collisionObject1).name + " vs " + impl_->entry(c.collisionObject2).name;
+  }
+  return false;
+}
+
+std::size_t CollisionScene::checks() const { return impl_->checks; }
+
+}  // namespace sast

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "sast/core/pose.h"
+#include "sast/core/problem.h"
+#include "sast/robot/robot.h"
+
+namespace sast {
+
+/// The robot in the world, for motion planning (docs/motion.md): one DART collision group (FCL
+/// primitive shapes) holding the robot's links, the obstacles, the objects and, per object, a
+/// copy that can be attached rigidly to the TCP body. Object poses and the held object are set
+/// per query; a state check only moves the arm. One instance per thread.
+///
+/// Pairs checked: robot links with each other except within a rigid part (links joined by joints
+/// that are not planned, such as the hand and its fingers) and between adjacent parts, robot vs
+/// obstacles and objects, except pairs that collide in every one of 100 random configurations
+/// (the base in the table it is mounted on: MoveIt's "always in collision"), the
+/// held object vs obstacles, objects and the links outside the hand. The held object is shrunk by
+/// `held_tolerance` (m) on every side, so that resting contact with its support, or a
+/// penetration below that depth, is not a collision. Objects among themselves and with obstacles
+/// are not checked: that is the Simulator's question.
+class CollisionScene {
+ public:
+  /// Binds to `robot`'s skeleton, which must outlive the scene and keep its body nodes.
+  CollisionScene(const Problem& problem, Robot& robot, double held_tolerance = 0.002);
+  ~CollisionScene();
+  CollisionScene(const CollisionScene&) = delete;
+  CollisionScene& operator=(const CollisionScene&) = delete;
+
+  /// Poses every object; sizes must match the problem's objects (else InputError).
+  void setArrangement(const Arrangement& a);
+  /// Attaches object `o` to the TCP at `grasp` (TCP pose in the object's frame) and removes its
+  /// copy in the world; o = -1 releases it (TRANSIT).
+  void setHeld(int o, const Pose& grasp = Pose::Identity());
+  /// The held object, or -1.
+  int held() const;
+
+  /// Sets the arm to q and checks every pair above; on a collision, `why` (if given) names the
+  /// first colliding pair ("panda_link4 vs c2").
+  bool valid(const JointVector& q, std::string* why = nullptr);
+  /// Number of valid() calls so far.
+  std::size_t checks() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sast

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sast/core/pose.h"
+#include "sast/core/problem.h"
+#include "sast/motion/collision_scene.h"
+#include "sast/robot/robot.h"
+
+namespace sast {
+
+/// Waypoints in joint space; straight-line interpolation between consecutive ones is
+/// collision-free (checked at MotionParams::resolution).
+using JointPath = std::vector<JointVector>;
+
+/// Sampled grasp configurations (Alg. 3 SampleGraspConfs): one grasp, IK at both object poses.
+struct GraspConfs {
+  Pose grasp;         ///< TCP pose in the object's frame
+  JointVector pick;   ///< grasps the object at its current pose
+  JointVector place;  ///< grasps the object at its target pose
+};
+
+/// Parameters of the motion planner (docs/motion.md).
+struct MotionParams {
+  double transit_timeout = 1.0;   ///< s of RRTConnect per TRANSIT query
+  double transfer_timeout = 1.0;  ///< s of RRTConnect per TRANSFER query
+  /// rad: largest change of any joint between two states checked along a motion.
+  double resolution = 0.01;
+  /// rad: largest change of any joint between two consecutive returned waypoints.
+  double waypoint_step = 0.1;
+  /// m: how deep the held object may sink into another body (resting contact with its support).
+  double held_tolerance = 0.002;
+  int grasp_attempts = 20;  ///< grasps tried by sampleGraspConfs before giving up
+  int ik_solutions = 8;     ///< IK solutions asked for per object pose
+  bool shortcut = true;     ///< shortcut RRTConnect's path (OMPL PathSimplifier)
+};
+
+/// Why a query gave no result.
+enum class MotionStatus {
+  Ok,
+  OutOfLimits,       ///< a start or goal configuration is outside the joint limits (or not finite)
+  StartInCollision,  ///< the start configuration collides
+  GoalInCollision,   ///< the goal configuration collides
+  Timeout,           ///< RRTConnect found no path within the time limit
+  NoGrasp,           ///< the object's shape has no grasp that fits the gripper
+  Unreachable,       ///< no IK solution for any tried grasp
+  GraspInCollision,  ///< IK solutions exist but every one collides
+  PlannerError,      ///< OMPL or DART failed (should not happen; the reason says what)
+};
+
+/// Name of a status, as in the enum ("GoalInCollision").
+const char* motionStatusName(MotionStatus status);
+
+/// The outcome of a failed query: a status and a one-line reason.
+struct MotionFailure {
+  MotionStatus status = MotionStatus::Ok;
+  std::string reason;
+};
+
+/// Seeds OMPL's process-wide seed generator: with one planning thread, the same seed gives the
+/// same paths. Call once, before any OMPL object (MotionPlanner included) is constructed.
+void seedMotionPlanning(std::uint64_t seed);
+
+/// TRANSIT / TRANSFER (Definitions 3-4 of the paper) over OMPL RRTConnect in the arm's joint
+/// space, and SampleGraspConfs (Algorithm 3). One instance per thread, never shared.
+class MotionPlanner {
+ public:
+  /// Builds the robot (throws InputError for a bad robot) and the collision scene.
+  explicit MotionPlanner(const Problem& problem, MotionParams params = {});
+  ~MotionPlanner();
+  MotionPlanner(const MotionPlanner&) = delete;
+  MotionPlanner& operator=(const MotionPlanner&) = delete;
+
+  /// This planner's own robot (do not assign to it: the scene is bound to its skeleton).
+  Robot& robot();
+  /// This planner's collision scene.
+  CollisionScene& scene();
+  const MotionParams& params() const;
+
+  /// One grasp of object `o`, an IK solution grasping o at cur[o] (robot + o vs cur \ o) and one
+  /// at `target` (robot + o at target vs cur \ o), both collision-free; of the place solutions,
+  /// the one nearest the pick. nullopt (and `why`) when none is found in grasp_attempts grasps.
+  std::optional<GraspConfs> sampleGraspConfs(const Arrangement& cur, int o, const Pose& target,
+                                             std::mt19937_64& rng, MotionFailure* why = nullptr);
+  /// TRANSIT(a, from, to): empty hand, collision-free w.r.t. all objects of a and obstacles.
+  std::optional<JointPath> transit(const Arrangement& a, const JointVector& from,
+                                   const JointVector& to, MotionFailure* why = nullptr);
+  /// TRANSFER(a, o, from, to): holding o with `grasp`, collision-free w.r.t. a \ o and obstacles.
+  std::optional<JointPath> transfer(const Arrangement& a, int o, const Pose& grasp,
+                                    const JointVector& from, const JointVector& to,
+                                    MotionFailure* why = nullptr);
+  /// TRANSIT and TRANSFER queries so far.
+  std::size_t motionPlans() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sast
