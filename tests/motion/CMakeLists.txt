@@ -1,2 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 sast_test(test_motion test_collision_scene.cpp test_motion_planner.cpp)
+
+# The TRANSIT benchmark: built with the tests, run by hand (not by ctest).
+find_package(benchmark REQUIRED)
+add_executable(bench_motion bench_motion.cpp)
+target_link_libraries(bench_motion PRIVATE sast::sast benchmark::benchmark)
+target_compile_options(bench_motion PRIVATE -Wall -Wextra)

@@ -48,10 +48,13 @@ inline JointVector startOf(const Problem& p) {
   return Eigen::Map<const JointVector>(p.robot().start.data(), p.robot().start.size());
 }
 
-/// A TCP pose pointing straight down (approach -z) at (x, y, z).
-inline Pose topDown(double x, double y, double z) {
+/// A TCP pose pointing straight down (approach -z) at (x, y, z); the fingers close along world y
+/// turned by `yaw` about z.
+inline Pose topDown(double x, double y, double z, double yaw = 0) {
   Pose p = at(x, y, z);
-  p.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  p.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
   return p;
 }
 

@@ -20,10 +20,8 @@ using test::cubeAt;
 using test::cubeProblem;
 using test::topDown;
 
-class MotionPlannerTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { seedMotionPlanning(7); }
-};
+// OMPL's seed must be set before any OMPL object exists, so before main() runs the tests.
+[[maybe_unused]] const bool kSeeded = (seedMotionPlanning(7), true);
 
 // Every state along the path, at most `step` apart in any joint, in the scene as last set.
 bool freeAlong(MotionPlanner& planner, const JointPath& path, double step, std::string* why) {
@@ -58,7 +56,7 @@ std::vector<Pose> wall() {
   return cubes;
 }
 
-TEST_F(MotionPlannerTest, TransitGoesAroundAWallOfCubes) {
+TEST(MotionPlanner, TransitGoesAroundAWallOfCubes) {
   const Problem p = cubeProblem(wall());
   MotionPlanner planner(p);
   std::mt19937_64 rng(11);
@@ -76,7 +74,7 @@ TEST_F(MotionPlannerTest, TransitGoesAroundAWallOfCubes) {
   EXPECT_EQ(planner.motionPlans(), 1u);
 }
 
-TEST_F(MotionPlannerTest, TransitTakesTheStraightSegmentWhenItIsFree) {
+TEST(MotionPlanner, TransitTakesTheStraightSegmentWhenItIsFree) {
   const Problem p = cubeProblem({cubeAt(0.5, 0.3)});
   MotionPlanner planner(p);
   const JointVector from = test::startOf(p);
@@ -127,7 +125,7 @@ class Penetration {
       std::make_shared<dart::dynamics::SimpleFrame>(dart::dynamics::Frame::World(), "moving");
 };
 
-TEST_F(MotionPlannerTest, TransferCarriesACubeOntoAStackPastATower) {
+TEST(MotionPlanner, TransferCarriesACubeOntoAStackPastATower) {
   // c0 on the table, a 2-stack (c1, c2) to put it on, a 3-tower (c3..c5) in between.
   const std::vector<Pose> cur{cubeAt(0.45, -0.2), cubeAt(0.45, 0.2),    cubeAt(0.45, 0.2, 1),
                               cubeAt(0.45, 0.0),  cubeAt(0.45, 0.0, 1), cubeAt(0.45, 0.0, 2)};
@@ -174,7 +172,7 @@ std::vector<Pose> stackWall() {
   return cubes;
 }
 
-TEST_F(MotionPlannerTest, BuriedCubeHasNoCollisionFreeGrasp) {
+TEST(MotionPlanner, BuriedCubeHasNoCollisionFreeGrasp) {
   const std::vector<Pose> cur = stackWall();
   const Problem p = cubeProblem(cur);
   MotionPlanner planner(p);
@@ -187,7 +185,7 @@ TEST_F(MotionPlannerTest, BuriedCubeHasNoCollisionFreeGrasp) {
   EXPECT_TRUE(planner.sampleGraspConfs(cur, top, cubeAt(0.5, -0.25), rng, &why)) << why.reason;
 }
 
-TEST_F(MotionPlannerTest, MiddleOfALoneStackCollidesForTopAndVerticalGrasps) {
+TEST(MotionPlanner, MiddleOfALoneStackCollidesForTopAndVerticalGrasps) {
   const std::vector<Pose> cur{cubeAt(0.5, 0.0), cubeAt(0.5, 0.0, 1), cubeAt(0.5, 0.0, 2)};
   const Problem p = cubeProblem(cur);
   MotionPlanner planner(p);
@@ -208,7 +206,7 @@ TEST_F(MotionPlannerTest, MiddleOfALoneStackCollidesForTopAndVerticalGrasps) {
   EXPECT_GT(checked, 8);
 }
 
-TEST_F(MotionPlannerTest, BadQueriesGiveStatusesNotExceptions) {
+TEST(MotionPlanner, BadQueriesGiveStatusesNotExceptions) {
   const Problem p = cubeProblem({cubeAt(0.5, 0.0)});
   MotionPlanner planner(p);
   const JointVector start = test::startOf(p);
@@ -243,7 +241,7 @@ TEST_F(MotionPlannerTest, BadQueriesGiveStatusesNotExceptions) {
   EXPECT_THROW(planner.transfer(p.start(), 1, Pose::Identity(), start, start), InputError);
 }
 
-TEST_F(MotionPlannerTest, TooWideObjectHasNoGrasp) {
+TEST(MotionPlanner, TooWideObjectHasNoGrasp) {
   Problem::Data d = cubeProblem({cubeAt(0.5, 0.0)}).data();
   d.objects[0].shape = Shape::box(Eigen::Vector3d::Constant(0.2));
   d.start[0] = d.goal[0] = test::at(0.5, 0.0, 0.1);
@@ -255,7 +253,7 @@ TEST_F(MotionPlannerTest, TooWideObjectHasNoGrasp) {
   EXPECT_EQ(why.status, MotionStatus::NoGrasp);
 }
 
-TEST_F(MotionPlannerTest, ExpiredTimeLimitIsATimeout) {
+TEST(MotionPlanner, ExpiredTimeLimitIsATimeout) {
   const Problem p = cubeProblem(wall());
   MotionParams params;
   params.transit_timeout = 0;

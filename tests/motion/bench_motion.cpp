@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Time of one TRANSIT query on a 6-cube scene (docs/motion.md). Not run by ctest:
+//   build/tests/motion/bench_motion --benchmark_repetitions=10
+#include <benchmark/benchmark.h>
+
+#include "scenes.h"
+
+namespace sast {
+namespace {
+
+using test::cubeAt;
+using test::topDown;
+
+// A 3-stack in the middle, three cubes on the table around it.
+std::vector<Pose> sixCubes() {
+  return {cubeAt(0.5, 0.0),   cubeAt(0.5, 0.0, 1), cubeAt(0.5, 0.0, 2),
+          cubeAt(0.45, -0.2), cubeAt(0.45, 0.2),   cubeAt(0.65, 0.15)};
+}
+
+// From the hand pose `from_tcp` (nullopt: the ready configuration) to `to_tcp`, timing transit()
+// alone.
+void transit(benchmark::State& state, const std::optional<Pose>& from_tcp, const Pose& to_tcp) {
+  const Problem problem = test::cubeProblem(sixCubes());
+  MotionPlanner planner(problem);
+  std::mt19937_64 rng(1);
+  planner.scene().setArrangement(problem.start());
+  planner.scene().setHeld(-1);
+  const auto from = from_tcp ? test::validIk(planner, *from_tcp, rng) : test::startOf(problem);
+  const auto to = test::validIk(planner, to_tcp, rng);
+  if (!from || !to) {
+    state.SkipWithError("no valid IK for the query");
+    return;
+  }
+  const std::size_t checks = planner.scene().checks();
+  std::size_t failures = 0, waypoints = 0;
+  for (auto _ : state) {
+    const auto path = planner.transit(problem.start(), *from, *to);
+    failures += !path;
+    waypoints += path ? path->size() : 0;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["checks"] = static_cast<double>(planner.scene().checks() - checks) / n;
+  state.counters["failures"] = static_cast<double>(failures) / n;
+  state.counters["waypoints"] = static_cast<double>(waypoints) / n;
+}
+
+// The ready configuration to just above the free cube at (0.45, -0.2): the straight segment.
+void BM_TransitStraight(benchmark::State& state) {
+  transit(state, std::nullopt, topDown(0.45, -0.2, 0.1));
+}
+
+// Low over the table on one side of the 3-stack to low on the other: RRTConnect and
+// shortcutting.
+void BM_TransitAroundStack(benchmark::State& state) {
+  transit(state, topDown(0.5, -0.1, 0.06, M_PI / 2), topDown(0.5, 0.1, 0.06, M_PI / 2));
+}
+
+// Building a planner: the robot, the collision scene and its calibration, OMPL's setup.
+void BM_Construct(benchmark::State& state) {
+  const Problem problem = test::cubeProblem(sixCubes());
+  for (auto _ : state) benchmark::DoNotOptimize(MotionPlanner(problem).motionPlans());
+}
+
+BENCHMARK(BM_Construct)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TransitStraight)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TransitAroundStack)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace sast
+
+int main(int argc, char** argv) {
+  sast::seedMotionPlanning(1);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
