@@ -68,8 +68,7 @@ BENCHMARK(BM_TransitAroundStack)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace sast
 
-int main(int argc, char** argv) {
-  sast::seedMotionPlanning(1);
+int main(int argc, char** argv) {  // OMPL is seeded by scenes.h
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -15,6 +15,9 @@ namespace sast::test {
 
 constexpr double kCube = 0.05;
 
+/// OMPL's seed must be set before any OMPL object exists: before main(), once per program.
+inline const bool kOmplSeeded = (seedMotionPlanning(7), true);
+
 /// The Panda's usual ready configuration.
 inline std::vector<double> pandaReady() { return {0, -0.785, 0, -2.356, 0, 1.571, 0.785}; }
 

@@ -117,6 +117,14 @@ TEST(CollisionScene, SelfCollisionIsCheckedButNotBetweenAdjacentLinks) {
   }
   EXPECT_GT(free, 100);
   EXPECT_GT(self, 10);
+  // Leaning far forward, link 3's capsule overlaps link 1's; the model declares that pair
+  // never colliding (the real links do not touch).
+  JointVector forward = test::startOf(p);
+  forward[1] = 1.4;
+  forward[3] = -0.1;
+  forward[5] = 1.5;
+  std::string why;
+  EXPECT_TRUE(scene.valid(forward, &why)) << why;
 }
 
 TEST(CollisionScene, MisuseThrows) {

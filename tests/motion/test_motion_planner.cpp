@@ -20,9 +20,6 @@ using test::cubeAt;
 using test::cubeProblem;
 using test::topDown;
 
-// OMPL's seed must be set before any OMPL object exists, so before main() runs the tests.
-[[maybe_unused]] const bool kSeeded = (seedMotionPlanning(7), true);
-
 // Every state along the path, at most `step` apart in any joint, in the scene as last set.
 bool freeAlong(MotionPlanner& planner, const JointPath& path, double step, std::string* why) {
   for (std::size_t k = 1; k < path.size(); ++k) {

@@ -237,6 +237,10 @@ struct CollisionScene::Impl {
     for (int a = 0; a < parts; ++a)
       for (int b = 0; b < parts; ++b)
         self_checked[a][b] = a != b && parent_part[a] != b && parent_part[b] != a;
+    for (const auto& [a, b] : robot.neverCollidingPairs()) {
+      const int pa = part[a->getIndexInSkeleton()], pb = part[b->getIndexInSkeleton()];
+      self_checked[pa][pb] = self_checked[pb][pa] = false;
+    }
 
     for (std::size_t i = 0; i < n; ++i) {
       auto* body = skel->getBodyNode(i);

@@ -16,7 +16,8 @@ namespace sast {
 /// per query; a state check only moves the arm. One instance per thread.
 ///
 /// Pairs checked: robot links with each other except within a rigid part (links joined by joints
-/// that are not planned, such as the hand and its fingers) and between adjacent parts, robot vs
+/// that are not planned, such as the hand and its fingers), between adjacent parts and between
+/// the parts of the pairs Robot::neverCollidingPairs() declares (Panda: link1-link3), robot vs
 /// obstacles and objects, except pairs that collide in every one of 100 random configurations
 /// (the base in the table it is mounted on: MoveIt's "always in collision"), the
 /// held object vs obstacles, objects and the links outside the hand. The held object is shrunk by

@@ -187,10 +187,14 @@ std::shared_ptr<dart::collision::BodyNodeCollisionFilter> Robot::selfCollisionFi
     if (body->getParentBodyNode())
       filter->addBodyNodePairToBlackList(body, body->getParentBodyNode());
   }
-  if (panda_)
-    filter->addBodyNodePairToBlackList(skel_->getBodyNode("panda_link1"),
-                                       skel_->getBodyNode("panda_link3"));
+  for (const auto& [a, b] : neverCollidingPairs()) filter->addBodyNodePairToBlackList(a, b);
   return filter;
+}
+
+std::vector<std::pair<const dart::dynamics::BodyNode*, const dart::dynamics::BodyNode*>>
+Robot::neverCollidingPairs() const {
+  if (!panda_) return {};
+  return {{skel_->getBodyNode("panda_link1"), skel_->getBodyNode("panda_link3")}};
 }
 
 std::vector<LinkShape> Robot::linkShapes(const JointVector& q) {

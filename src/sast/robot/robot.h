@@ -7,6 +7,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sast/core/pose.h"
@@ -112,6 +113,10 @@ class Robot {
   /// never-colliding (Panda: link1-link3, whose conservative capsules overlap for |q2| > 1.29
   /// although the real links never touch). Refers to this robot's skeleton only.
   std::shared_ptr<dart::collision::BodyNodeCollisionFilter> selfCollisionFilter() const;
+  /// The body pairs the model declares never-colliding (selfCollisionFilter() skips them), for
+  /// collision checks with their own filter (the motion planner's scene).
+  std::vector<std::pair<const dart::dynamics::BodyNode*, const dart::dynamics::BodyNode*>>
+  neverCollidingPairs() const;
 
   /// Collision primitives of every link at configuration q (for the viewer).
   std::vector<LinkShape> linkShapes(const JointVector& q);
