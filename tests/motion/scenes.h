@@ -18,6 +18,14 @@ constexpr double kCube = 0.05;
 /// OMPL's seed must be set before any OMPL object exists: before main(), once per program.
 inline const bool kOmplSeeded = (seedMotionPlanning(7), true);
 
+/// The defaults with generous time limits: a query that plans in tens of milliseconds must not
+/// fail on a loaded machine (a fixed seed gives the same path whenever RRTConnect finishes).
+inline MotionParams generous() {
+  MotionParams params;
+  params.transit_timeout = params.transfer_timeout = 10.0;
+  return params;
+}
+
 /// The Panda's usual ready configuration.
 inline std::vector<double> pandaReady() { return {0, -0.785, 0, -2.356, 0, 1.571, 0.785}; }
 

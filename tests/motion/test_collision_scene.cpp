@@ -43,6 +43,24 @@ TEST(CollisionScene, ReadyConfigurationIsFreeAndACubeOnALinkIsNot) {
   EXPECT_NE(why.find("c0"), std::string::npos) << why;
 }
 
+TEST(CollisionScene, SpheresAndCylindersCollideWithTheCapsuleLinks) {
+  // FCL's contact-free primitive tests miss sphere and cylinder overlaps; the scene must not.
+  const Problem base = cubeProblem({cubeAt(0.5, 0.3)});
+  Robot robot(base.robot());
+  const JointVector q = test::startOf(base);
+  robot.setPositions(q);
+  const Pose elbow = robot.skeleton()->getBodyNode("panda_link4")->getWorldTransform();
+  for (const Shape& shape : {Shape::sphere(0.03), Shape::cylinder(0.02, 0.1)}) {
+    Problem::Data d = base.data();
+    d.obstacles.push_back({"post", shape, elbow});
+    MotionPlanner planner{Problem(d)};
+    planner.scene().setArrangement(d.start);
+    std::string why;
+    EXPECT_FALSE(planner.scene().valid(q, &why)) << shapeTypeName(shape.type);
+    EXPECT_TRUE(names(why, "panda_link4", "post")) << why;
+  }
+}
+
 TEST(CollisionScene, HeldCubeRestsOnTheTableButMustNotSinkIntoIt) {
   const Problem p = cubeProblem({cubeAt(0.5, 0.0), cubeAt(0.5, 0.3)});
   MotionPlanner planner(p);

@@ -9,6 +9,7 @@
 #include <dart/collision/dart/DARTCollisionDetector.hpp>
 #include <dart/dynamics/BoxShape.hpp>
 #include <dart/dynamics/SimpleFrame.hpp>
+#include <thread>
 
 #include "sast/core/error.h"
 #include "scenes.h"
@@ -55,7 +56,7 @@ std::vector<Pose> wall() {
 
 TEST(MotionPlanner, TransitGoesAroundAWallOfCubes) {
   const Problem p = cubeProblem(wall());
-  MotionPlanner planner(p);
+  MotionPlanner planner(p, test::generous());
   std::mt19937_64 rng(11);
   planner.scene().setArrangement(p.start());
   planner.scene().setHeld(-1);
@@ -71,9 +72,28 @@ TEST(MotionPlanner, TransitGoesAroundAWallOfCubes) {
   EXPECT_EQ(planner.motionPlans(), 1u);
 }
 
+TEST(MotionPlanner, OnePlannerPerThreadPlansConcurrently) {
+  const Problem p = cubeProblem(wall());
+  std::vector<int> solved(2, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t)
+    threads.emplace_back([&p, &solved, t] {
+      MotionPlanner planner(p, test::generous());
+      std::mt19937_64 rng(30 + t);
+      planner.scene().setArrangement(p.start());
+      planner.scene().setHeld(-1);
+      const auto from = test::validIk(planner, topDown(0.5, -0.15, 0.06), rng);
+      const auto to = test::validIk(planner, topDown(0.5, 0.15, 0.06), rng);
+      for (int k = 0; k < 3 && from && to; ++k)
+        solved[t] += planner.transit(p.start(), *from, *to) ? 1 : 0;
+    });
+  for (auto& thread : threads) thread.join();
+  EXPECT_EQ(solved, std::vector<int>({3, 3}));
+}
+
 TEST(MotionPlanner, TransitTakesTheStraightSegmentWhenItIsFree) {
   const Problem p = cubeProblem({cubeAt(0.5, 0.3)});
-  MotionPlanner planner(p);
+  MotionPlanner planner(p, test::generous());
   const JointVector from = test::startOf(p);
   JointVector to = from;
   to[0] += 0.3;
@@ -128,7 +148,7 @@ TEST(MotionPlanner, TransferCarriesACubeOntoAStackPastATower) {
                               cubeAt(0.45, 0.0),  cubeAt(0.45, 0.0, 1), cubeAt(0.45, 0.0, 2)};
   const Pose target = cubeAt(0.45, 0.2, 2);
   const Problem p = cubeProblem(cur);
-  MotionPlanner planner(p);
+  MotionPlanner planner(p, test::generous());
   std::mt19937_64 rng(12);
   MotionFailure why;
   const auto confs = planner.sampleGraspConfs(cur, 0, target, rng, &why);

@@ -29,7 +29,7 @@ TEST(UrdfMotion, Arm6CarriesACubePastATower) {
                               cubeAt(0.35, 0.0, 2)};
   const Pose target = cubeAt(0.35, 0.15);
   const Problem p = arm6Problem(cur);
-  MotionPlanner planner(p);
+  MotionPlanner planner(p, test::generous());
   ASSERT_EQ(planner.robot().dof(), 6u);
   std::mt19937_64 rng(21);
   MotionFailure why;
