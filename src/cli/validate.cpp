@@ -52,6 +52,10 @@ void addValidate(CLI::App& app, int& status) {
                   "m: penetration of an object that is contact, not collision")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--held-tolerance", p.held_tolerance,
+                  "m: how deep the held object may sink into another body along a transfer")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-execute", opts->no_execute, "skip the replay in the physics simulator");
   cmd->add_option("--execution-speed", p.execution_speed,
                   "rad/s: speed of the fastest joint in the replay")

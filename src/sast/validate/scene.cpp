@@ -89,10 +89,11 @@ struct ValidationScene::Impl {
     const Impl& impl;
   };
 
-  /// A thing that collides: a robot link (all its shapes), an obstacle or an object.
+  /// A thing that collides: a robot link (all its shapes), an obstacle, an object at rest, or an
+  /// object's copy that moves with the TCP while it is held.
   struct Entity {
-    enum Kind { Link, Obstacle, Object } kind;
-    int index;  ///< object or obstacle index; body node index for links
+    enum Kind { Link, Obstacle, Object, Held } kind;
+    int index;  ///< obstacle or object index; body node index for links
     std::string name;
     const dd::BodyNode* body = nullptr;  ///< links only
     bool in_hand = false;                ///< links only
@@ -106,32 +107,37 @@ struct ValidationScene::Impl {
   std::shared_ptr<dc::FCLCollisionDetector> detector = makeDetector();
   std::unique_ptr<dc::CollisionGroup> group;
   std::vector<std::shared_ptr<dd::SimpleFrame>> frames;  // keeps obstacle and object frames alive
-  std::vector<dd::SimpleFrame*> object_frames;
+  std::vector<dd::SimpleFrame*> object_frames, held_frames;
   std::vector<Entity> entities;
   std::unordered_map<const dd::ShapeFrame*, int> entity_of;
-  std::set<std::pair<int, int>> mounted;  ///< robot pairs in contact at q_start
+  /// Robot pairs never checked: in contact at q_start, or declared never-colliding by the model.
+  std::set<std::pair<int, int>> exempt;
   std::shared_ptr<Filter> filter = std::make_shared<Filter>(*this);
   Mode mode = Mode::Arrangement;
   int held = -1;
   Pose grasp_inverse = Pose::Identity();
 
-  Impl(const Problem& problem, const Robot& robot, double tolerance)
+  Impl(const Problem& problem, const Robot& robot, double contact_tolerance, double held_tolerance)
       : skel(fclRobotCopy(robot)), tcp_offset(robot.tcpOffset()) {
     group = detector->createCollisionGroup();
     for (const std::string& name : robot.jointNames())
       dofs.push_back(skel->getJoint(name)->getDof(0)->getIndexInSkeleton());
     tcp_body = skel->getBodyNode(robot.tcpBody()->getName());
     std::set<const dd::BodyNode*> hand{tcp_body};
+    std::unordered_map<std::string, int> link_entity;
     for (std::size_t b = 0; b < skel->getNumBodyNodes(); ++b) {
       const dd::BodyNode* body = skel->getBodyNode(b);
       if (hand.count(body->getParentBodyNode())) hand.insert(body);  // bodies come parents first
       const int id = static_cast<int>(entities.size());
+      link_entity[body->getName()] = id;
       entities.push_back(
           {Entity::Link, static_cast<int>(b), body->getName(), body, hand.count(body) > 0});
       for (const dd::ShapeNode* node : body->getShapeNodesWith<dd::CollisionAspect>())
         entity_of[node] = id;
       group->addShapeFramesOf(body);
     }
+    for (const auto& [a, b] : robot.neverCollidingPairs())
+      exempt.insert(ordered(link_entity.at(a->getName()), link_entity.at(b->getName())));
     const auto addFrame = [&](Entity::Kind kind, int index, const std::string& name,
                               const dd::ShapePtr& shape, const Pose& pose) {
       auto frame = std::make_shared<dd::SimpleFrame>(dd::Frame::World(), name, pose);
@@ -148,8 +154,11 @@ struct ValidationScene::Impl {
     }
     for (std::size_t i = 0; i < problem.objects().size(); ++i) {
       const Object& o = problem.objects()[i];
-      object_frames.push_back(addFrame(Entity::Object, static_cast<int>(i), o.name,
-                                       dartShape(o.shape, tolerance), problem.start()[i]));
+      const int index = static_cast<int>(i);
+      object_frames.push_back(addFrame(Entity::Object, index, o.name,
+                                       dartShape(o.shape, contact_tolerance), problem.start()[i]));
+      held_frames.push_back(addFrame(Entity::Held, index, o.name,
+                                     dartShape(o.shape, held_tolerance), problem.start()[i]));
     }
     // Record the robot pairs in contact at q_start: those are how the robot is built or mounted.
     mode = Mode::MountedContacts;
@@ -157,38 +166,44 @@ struct ValidationScene::Impl {
                                                                problem.robot().start.size()));
     dc::CollisionResult result;
     group->collide(dc::CollisionOption(true, 100000, filter), &result);
-    for (const dc::Contact& c : result.getContacts()) mounted.insert(pairOf(c));
+    for (const dc::Contact& c : result.getContacts()) exempt.insert(pairOf(c));
     mode = Mode::Arrangement;
   }
 
+  static std::pair<int, int> ordered(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
   std::pair<int, int> pairOf(const dc::Contact& c) const {
-    const int a = entity_of.at(c.collisionObject1->getShapeFrame());
-    const int b = entity_of.at(c.collisionObject2->getShapeFrame());
-    return {std::min(a, b), std::max(a, b)};
+    return ordered(entity_of.at(c.collisionObject1->getShapeFrame()),
+                   entity_of.at(c.collisionObject2->getShapeFrame()));
   }
 
-  /// Whether the pair of entities `a`, `b` is checked in the current mode.
+  /// Whether the pair of entities `ia`, `ib` is checked in the current mode.
   bool checked(int ia, int ib) const {
     const Entity* a = &entities[ia];
     const Entity* b = &entities[ib];
-    if (a->kind > b->kind) std::swap(a, b);  // Link < Obstacle < Object
-    const bool held_a = a->kind == Entity::Object && a->index == held;
-    const bool held_b = b->kind == Entity::Object && b->index == held;
+    if (a->kind > b->kind) std::swap(a, b);  // Link < Obstacle < Object < Held
     switch (mode) {
       case Mode::Arrangement:
-        return b->kind == Entity::Object && a->kind != Entity::Link;
+        return a->kind != Entity::Link && b->kind == Entity::Object;
       case Mode::MountedContacts:
-        return a->kind == Entity::Link && b->kind != Entity::Object;
+        return a->kind == Entity::Link && b->kind <= Entity::Obstacle;
       case Mode::Motion:
-        if (a->kind == Entity::Link && b->kind == Entity::Link) {
-          if (a->body->getParentBodyNode() == b->body || b->body->getParentBodyNode() == a->body)
-            return false;
-          if (a->in_hand && b->in_hand) return false;
-        }
-        if (a->kind == Entity::Link && b->kind != Entity::Object)
-          return !mounted.count({std::min(ia, ib), std::max(ia, ib)});
-        if (a->kind == Entity::Link) return !(held_b && a->in_hand);
-        return held_a || held_b;  // objects at rest were checked by arrangementCollision()
+        break;
+    }
+    if (a->kind == Entity::Link && b->kind == Entity::Link) {
+      if (a->body->getParentBodyNode() == b->body || b->body->getParentBodyNode() == a->body)
+        return false;
+      if (a->in_hand && b->in_hand) return false;
+    }
+    switch (b->kind) {
+      case Entity::Link:
+      case Entity::Obstacle:  // links with each other and with obstacles
+        return a->kind == Entity::Link && !exempt.count(ordered(ia, ib));
+      case Entity::Object:  // at rest: checked against the robot, the held object's rest copy not
+        return a->kind == Entity::Link && b->index != held;
+      case Entity::Held:  // vs everything but the hand, its own rest copy and the other copies
+        return b->index == held && !(a->kind == Entity::Link && a->in_hand) &&
+               !(a->kind == Entity::Object && a->index == held) && a->kind != Entity::Held;
     }
     return false;
   }
@@ -202,8 +217,8 @@ struct ValidationScene::Impl {
 };
 
 ValidationScene::ValidationScene(const Problem& problem, const Robot& robot,
-                                 double contact_tolerance)
-    : impl_(std::make_unique<Impl>(problem, robot, contact_tolerance)) {}
+                                 double contact_tolerance, double held_tolerance)
+    : impl_(std::make_unique<Impl>(problem, robot, contact_tolerance, held_tolerance)) {}
 
 ValidationScene::~ValidationScene() = default;
 
@@ -224,8 +239,8 @@ void ValidationScene::setMotion(const Arrangement& a, int held, const Pose& gras
 std::optional<std::string> ValidationScene::motionCollision(const JointVector& q) {
   impl_->skel->setPositions(impl_->dofs, q);
   if (impl_->held >= 0)
-    impl_->object_frames[impl_->held]->setRelativeTransform(
-        impl_->tcp_body->getWorldTransform() * impl_->tcp_offset * impl_->grasp_inverse);
+    impl_->held_frames[impl_->held]->setRelativeTransform(impl_->tcp_body->getWorldTransform() *
+                                                          impl_->tcp_offset * impl_->grasp_inverse);
   return impl_->collide();
 }
 

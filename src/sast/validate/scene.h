@@ -37,7 +37,8 @@ dart::dynamics::SkeletonPtr fclRobotCopy(const Robot& robot);
 /// the bodies below it).
 class ValidationScene {
  public:
-  ValidationScene(const Problem& problem, const Robot& robot, double contact_tolerance);
+  ValidationScene(const Problem& problem, const Robot& robot, double contact_tolerance,
+                  double held_tolerance);
   ~ValidationScene();
   ValidationScene(const ValidationScene&) = delete;
   ValidationScene& operator=(const ValidationScene&) = delete;

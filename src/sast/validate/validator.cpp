@@ -32,9 +32,9 @@ Eigen::Index largestJointChange(const JointVector& a, const JointVector& b) {
   return j;
 }
 
-/// "0.0123 m, 0.0400 rad": how far pose b is from pose a.
+/// "0.01230 m, 0.04000 rad": how far pose b is from pose a.
 std::string poseOffset(const Pose& a, const Pose& b) {
-  return fmt::format("{:.4g} m, {:.4g} rad", (a.translation() - b.translation()).norm(),
+  return fmt::format("{:.5f} m, {:.5f} rad", (a.translation() - b.translation()).norm(),
                      rotationAngle(a, b));
 }
 
@@ -50,7 +50,7 @@ class Validator {
         plan_(plan),
         p_(params),
         robot_(problem.robot()),
-        scene_(problem, robot_, params.contact_tolerance) {
+        scene_(problem, robot_, params.contact_tolerance, params.held_tolerance) {
     requireShape();
   }
 
@@ -160,11 +160,14 @@ class Validator {
       for (int i : moved)
         names += fmt::format("{}{} ({})", names.empty() ? "" : ", ", name(i),
                              poseOffset(before[i], after[i]));
-      ValidationResult r = failure(
-          Check::StepObjects,
-          fmt::format("step {} moves {} from arrangement {} to {}, but a step moves its object {} "
-                      "only",
-                      k, names, k, k + 1, name(object)));
+      const std::string what =
+          moved.size() == 1 ? fmt::format("step {} names {} but moves {} from arrangement {} to {}",
+                                          k, name(object), names, k, k + 1)
+                            : fmt::format(
+                                  "step {} moves {} objects from arrangement {} to {}: {}; a step "
+                                  "moves only its object {}",
+                                  k, moved.size(), k, k + 1, names, name(object));
+      ValidationResult r = failure(Check::StepObjects, what);
       r.step = static_cast<int>(k);
       r.object = moved[0] == object ? moved[1] : moved[0];
       r.amount = poseError(before[r.object], after[r.object]);

@@ -23,8 +23,11 @@ struct ValidateParams {
   /// rad: the largest change of any joint between configurations checked for collision along a
   /// straight segment between waypoints.
   double resolution = 0.005;
-  /// m: a penetration of an object up to this depth is contact, not collision.
+  /// m: a penetration of an object at rest up to this depth is contact, not collision.
   double contact_tolerance = 1e-3;
+  /// m: how deep the held object may sink into another body along a TRANSFER, which starts and
+  /// ends with it resting on a support (the motion planner's allowance).
+  double held_tolerance = 2e-3;
   /// Whether to replay the plan in the physics simulator after the static checks.
   bool execute = true;
   /// rad/s: speed of the fastest-moving joint in the replay.
