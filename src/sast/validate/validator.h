@@ -30,8 +30,9 @@ struct ValidateParams {
   double held_tolerance = 2e-3;
   /// Whether to replay the plan in the physics simulator after the static checks.
   bool execute = true;
-  /// rad/s: speed of the fastest-moving joint in the replay.
-  double execution_speed = 1.0;
+  /// rad/s: speed of the fastest-moving joint in the replay (about the Panda's joint speed limits:
+  /// the replay of a long plan costs ~0.1 ms of CPU time per simulated millisecond).
+  double execution_speed = 2.0;
   /// m: the largest displacement (of any corner of its bounding box) allowed, during the
   /// replay, of an object that is not held.
   double execution_tolerance = 0.01;
