@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   addGenerate(app, status);
   addView(app, status);
   addValidate(app, status);
+  addPlan(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

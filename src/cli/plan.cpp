@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <fmt/format.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <random>
+
+#include "cli/commands.h"
+#include "sast/core/problem_io.h"
+#include "sast/io/plan_io.h"
+#include "sast/planner/sast.h"
+
+namespace sast::cli {
+
+namespace {
+
+struct PlanOptions {
+  std::string problem;
+  std::string output;  ///< empty: no plan file
+  std::optional<std::uint64_t> seed;
+  double timeout = SastParams{}.time_limit;
+  int threads = SamplerParams{}.threads;
+  bool no_simplify = false;
+  bool no_motion_checks = false;
+};
+
+std::atomic<bool> interrupted{false};
+
+extern "C" void onInterrupt(int) { interrupted = true; }
+
+/// Tree sizes and elapsed time on one terminal line, redrawn in place at most 10 times a second.
+class ProgressLine {
+ public:
+  ProgressLine() : enabled_(isatty(STDERR_FILENO) == 1) {}
+  ~ProgressLine() {
+    if (drawn_) std::cerr << "\r\033[K" << std::flush;
+  }
+  void update(const SastProgress& p) {
+    if (!enabled_ || p.elapsed < next_) return;
+    next_ = p.elapsed + 0.1;
+    drawn_ = true;
+    std::cerr << fmt::format("\r\033[K{:7.1f} s  start tree {}  goal tree {}", p.elapsed,
+                             p.start_tree, p.goal_tree)
+              << std::flush;
+  }
+
+ private:
+  bool enabled_;
+  bool drawn_ = false;
+  double next_ = 0;
+};
+
+int runPlan(const PlanOptions& opts) {
+  const Problem problem = loadProblem(opts.problem);
+  SastParams params;
+  params.time_limit = opts.timeout;
+  params.sampler.threads = opts.threads;
+  params.seed = opts.seed ? *opts.seed : std::random_device{}();
+  params.motion_checks = !opts.no_motion_checks;
+
+  // Process-wide state: OMPL's generators all derive from its global seed (never 0), and its
+  // per-query log lines would drown the summary.
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(params.seed % 0xfffffffbULL) + 1);
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+  Sast planner(problem, params);
+  interrupted = false;
+  void (*previous)(int) = std::signal(SIGINT, onInterrupt);
+  SastResult result;
+  {
+    ProgressLine progress;
+    result = planner.solve(&interrupted, [&](const SastProgress& p) { progress.update(p); });
+  }
+  std::signal(SIGINT, previous);
+
+  const PlanStats& stats = result.plan.stats;
+  const std::string counts =
+      fmt::format("{} nodes, {} stability checks, {} motion plans, seed {}", stats.nodes,
+                  stats.stability_checks, stats.motion_plans, params.seed);
+  switch (result.status) {
+    case SastStatus::Solved:
+      if (!opts.output.empty()) savePlan(result.plan, problem, opts.output);
+      std::cout << fmt::format(
+          "solved {} in {:.1f} s: {} steps, {}{}\n", problem.name(), stats.solve_time, stats.length,
+          counts, opts.no_motion_checks ? "; motions planned afterwards: feasible" : "");
+      return kOk;
+    case SastStatus::InvalidStart:
+    case SastStatus::InvalidGoal:
+      std::cout << fmt::format("{} {}: {}\n", statusName(result.status), problem.name(),
+                               result.reason);
+      return kInvalid;
+    case SastStatus::MotionsInfeasible:
+      std::cout << fmt::format(
+          "no plan for {}: arrangement plan of {} steps found in {:.1f} s, motions planned "
+          "afterwards infeasible: {} ({})\n",
+          problem.name(), result.plan.steps.size(), stats.solve_time, result.reason, counts);
+      return kNoPlan;
+    case SastStatus::Timeout:
+    case SastStatus::Interrupted:
+      break;
+  }
+  std::cout << fmt::format("no plan for {} ({}) after {:.1f} s: {} ({})\n", problem.name(),
+                           statusName(result.status), stats.solve_time, result.reason, counts);
+  return kNoPlan;
+}
+
+}  // namespace
+
+void addPlan(CLI::App& app, int& status) {
+  auto opts = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand("plan", "Solve a problem with SAST and write the plan");
+  cmd->add_option("problem", opts->problem, "problem file (YAML)")->required();
+  cmd->add_option("-o,--output", opts->output,
+                  "plan file (JSON), written only when a complete plan is found");
+  cmd->add_option("--seed", opts->seed,
+                  "random seed (default: drawn at random and reported); with --threads 1 the "
+                  "same seed gives the same search");
+  cmd->add_option("--timeout", opts->timeout, "search time limit (s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--threads", opts->threads, "threads sampling stable arrangements")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("--no-simplify", opts->no_simplify,
+                "do not simplify the plan (simplification is not implemented yet, so this is "
+                "the only behaviour)");
+  cmd->add_flag("--no-motion-checks", opts->no_motion_checks,
+                "the paper's ablation: search without planning TRANSIT/TRANSFER, plan the "
+                "motions of the found plan afterwards and report whether they are feasible");
+  cmd->callback([opts, &status] { status = runPlan(*opts); });
+}
+
+}  // namespace sast::cli

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sast/planner/sampler.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace sast {
+
+Pose uniformPose(const Workspace& workspace, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Eigen::Vector3d xyz;
+  for (int i = 0; i < 3; ++i) {
+    xyz[i] = workspace.min[i] + unit(rng) * (workspace.max[i] - workspace.min[i]);
+  }
+  // Shoemake's subgroup algorithm: a quaternion uniformly distributed over SO(3).
+  const double u1 = unit(rng), u2 = 2.0 * M_PI * unit(rng), u3 = 2.0 * M_PI * unit(rng);
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  const Eigen::Quaterniond q(b * std::cos(u3), a * std::sin(u2), a * std::cos(u2),
+                             b * std::sin(u3));
+  return poseFromXyzQuat(xyz, q);
+}
+
+std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rng,
+                                             const SamplerParams& params) {
+  const Problem& problem = sim.problem();
+  Arrangement a(problem.objects().size());
+  for (Pose& pose : a) pose = uniformPose(problem.workspace(), rng);
+  CollisionReport report;
+  int redraws = 0;
+  while (!sim.collisionFree(a, &report)) {
+    if (++redraws > params.pose_attempts) return std::nullopt;
+    const int ia = problem.objectIndex(report.a), ib = problem.objectIndex(report.b);
+    int redraw = ia >= 0 ? ia : ib;
+    if (ia >= 0 && ib >= 0 && std::bernoulli_distribution(0.5)(rng)) redraw = ib;
+    a[redraw] = uniformPose(problem.workspace(), rng);
+  }
+  return sim.settle(a, params.settle_time);
+}
+
+ArrangementSampler::ArrangementSampler(const Problem& problem, SamplerParams params,
+                                       std::uint64_t seed)
+    : problem_(problem), params_(params) {
+  const int n = std::max(1, params_.threads);
+  capacity_ = params_.queue_size * static_cast<std::size_t>(n);
+  for (int i = 0; i < n; ++i) threads_.emplace_back(&ArrangementSampler::run, this, i, seed);
+}
+
+ArrangementSampler::~ArrangementSampler() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  space_.notify_all();
+  for (std::thread& t : threads_) t.join();
+}
+
+void ArrangementSampler::run(int index, std::uint64_t seed) {
+  std::seed_seq seq{seed, static_cast<std::uint64_t>(index), std::uint64_t{0x5a5751}};
+  std::mt19937_64 rng(seq);
+  Simulator sim(problem_);
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (stop_) return;
+    }
+    std::optional<Arrangement> sample = sampleArrangement(sim, rng, params_);
+    std::unique_lock<std::mutex> lock(mutex_);
+    ++rounds_;
+    if (!sample) continue;
+    space_.wait(lock, [&] { return stop_ || queue_.size() < capacity_; });
+    if (stop_) return;
+    queue_.push_back(std::move(*sample));
+    ready_.notify_one();
+  }
+}
+
+std::optional<Arrangement> ArrangementSampler::next(
+    const ompl::base::PlannerTerminationCondition& ptc) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    if (ptc) return std::nullopt;
+    if (!queue_.empty()) break;
+    ready_.wait_for(lock, std::chrono::milliseconds(20));
+  }
+  Arrangement sample = std::move(queue_.front());
+  queue_.pop_front();
+  space_.notify_one();
+  return sample;
+}
+
+std::size_t ArrangementSampler::rounds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return rounds_;
+}
+
+}  // namespace sast

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SampleArrangement of the paper (Sec. IV-B, Fig. 3): uniform random object poses inside the
+// workspace bounds, rejection of intersecting poses, then the simulator settles the objects until
+// they rest. ArrangementSampler runs it in a pool of threads that feeds the planner's main loop.
+#pragma once
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "sast/core/pose.h"
+#include "sast/core/problem.h"
+#include "sast/sim/simulator.h"
+
+namespace sast {
+
+/// Parameters of SampleArrangement.
+struct SamplerParams {
+  int threads = 1;             ///< sampling threads, each with its own Simulator
+  double settle_time = 3.0;    ///< s, simulated time allowed for a sample to come to rest
+  int pose_attempts = 1000;    ///< pose redraws allowed to remove intersections, then restart
+  std::size_t queue_size = 4;  ///< samples kept ready per thread
+};
+
+/// A pose uniformly distributed over the workspace bounds (object centre) and SO(3).
+Pose uniformPose(const Workspace& workspace, std::mt19937_64& rng);
+
+/// One round of SampleArrangement with the caller's simulator: draws uniform poses, redraws an
+/// object of each intersecting pair (objects vs objects and obstacles) until none intersect,
+/// and settles the result. nullopt when the poses could not be separated within
+/// params.pose_attempts redraws or the objects did not come to rest (or fell off).
+std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rng,
+                                             const SamplerParams& params);
+
+/// A pool of params.threads threads, each producing settled arrangements with its own Simulator
+/// and random generator (derived from `seed` and the thread's index) into a queue. With one
+/// thread the sequence of samples is a function of the seed alone.
+class ArrangementSampler {
+ public:
+  ArrangementSampler(const Problem& problem, SamplerParams params, std::uint64_t seed);
+  /// Stops and joins the threads.
+  ~ArrangementSampler();
+  ArrangementSampler(const ArrangementSampler&) = delete;
+  ArrangementSampler& operator=(const ArrangementSampler&) = delete;
+
+  /// The next sample in production order; waits for one. nullopt as soon as `ptc` holds.
+  std::optional<Arrangement> next(const ompl::base::PlannerTerminationCondition& ptc);
+
+  /// Rounds of sampleArrangement() run so far by all threads (successful or not).
+  std::size_t rounds() const;
+
+ private:
+  void run(int index, std::uint64_t seed);
+
+  const Problem& problem_;
+  SamplerParams params_;
+  mutable std::mutex mutex_;
+  std::condition_variable ready_;  ///< a sample was queued
+  std::condition_variable space_;  ///< a sample was taken
+  std::deque<Arrangement> queue_;
+  std::size_t capacity_ = 0;  ///< queue length at which producers wait
+  std::size_t rounds_ = 0;
+  bool stop_ = false;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace sast

@@ -1,0 +1,368 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sast/planner/sast.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+namespace sast {
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Adds the wall time of its scope to `total`.
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& total) : total_(total), begin_(now()) {}
+  ~Stopwatch() { total_ += now() - begin_; }
+
+ private:
+  double& total_;
+  double begin_;
+};
+
+JointPath reversed(JointPath path) {
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+}  // namespace
+
+/// The edge Connect found from vertex `from` of `tree` (T_b) to vertex `target` of the other
+/// tree (α'), and the TRANSIT in α' from q' to PrecedingConf(α') that joins the two trees.
+struct Sast::Connection {
+  const ArrangementTree* tree = nullptr;
+  int from = -1;
+  int target = -1;
+  TreeEdge edge;
+  JointPath link;  ///< empty when α' has no PrecedingConf or motions are not checked
+};
+
+const char* statusName(SastStatus status) {
+  switch (status) {
+    case SastStatus::Solved:
+      return "solved";
+    case SastStatus::Timeout:
+      return "timeout";
+    case SastStatus::InvalidStart:
+      return "invalid start";
+    case SastStatus::InvalidGoal:
+      return "invalid goal";
+    case SastStatus::Interrupted:
+      return "interrupted";
+    case SastStatus::MotionsInfeasible:
+      return "motions infeasible";
+  }
+  return "?";
+}
+
+Sast::Sast(const Problem& problem, SastParams params)
+    : problem_(problem),
+      params_(std::move(params)),
+      sim_(problem),
+      motion_(problem, params_.motion),
+      rng_(std::seed_seq{params_.seed, std::uint64_t{0x5a57}}) {}
+
+Sast::~Sast() = default;
+
+std::optional<std::string> Sast::invalidity(const Arrangement& a) {
+  CollisionReport collision;
+  if (!sim_.collisionFree(a, &collision)) {
+    return fmt::format("{} and {} intersect ({:.1f} mm deep)", collision.a, collision.b,
+                       collision.depth * 1e3);
+  }
+  StabilityReport stability;
+  if (!sim_.stable(a, &stability)) {
+    return fmt::format("not stable: {} moves {:.1f} mm within {} s",
+                       problem_.objects()[static_cast<std::size_t>(stability.object)].name,
+                       stability.displacement * 1e3, problem_.physics().settle_time);
+  }
+  return std::nullopt;
+}
+
+void Sast::reportProgress() {
+  if (progress_) progress_({now() - started_, start_tree_->size(), goal_tree_->size()});
+}
+
+bool Sast::stableWithout(ArrangementTree& tree, int vertex, int object) {
+  signed char& memo = tree[vertex].stable_without[static_cast<std::size_t>(object)];
+  if (memo < 0) {
+    Stopwatch watch(profile_.stability);
+    memo = sim_.stableWithout(tree[vertex].arrangement, object) ? 1 : 0;
+  }
+  return memo == 1;
+}
+
+// Algorithm 3. `other` and `target_vertex` are set for connectTarget = true: `target` is then
+// the arrangement of vertex `target_vertex` of the other tree.
+Sast::ExtendResult Sast::extend(ArrangementTree& tree, int from, const Arrangement& target,
+                                const ArrangementTree* other, int target_vertex) {
+  ++profile_.extends;
+  // RandomObjectOrder
+  std::vector<int> order(problem_.objects().size());
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng_);
+
+  int cur = from;  // α_cur, always a vertex of `tree`
+  for (const int o : order) {
+    if (*ptc_) break;
+    const std::size_t io = static_cast<std::size_t>(o);
+    // An object already at its target pose needs no move (the paper would add a null move,
+    // which its simplification's third case removes again).
+    if (approxEqual(tree[cur].arrangement[io], target[io], 0.0)) continue;
+    ++profile_.moves_tried;
+    // α_next = α_cur with o at α'[o]
+    Arrangement next = tree[cur].arrangement;
+    next[io] = target[io];
+    const bool reaches_target = approxEqual(next, target, 0.0);
+    const bool connecting = other != nullptr && reaches_target;
+
+    // CollisionFree(α_next)
+    {
+      Stopwatch watch(profile_.collision);
+      if (!sim_.collisionFree(next)) continue;
+    }
+    // Stable(α_cur \ o). α_next \ o is the same arrangement (the two differ only in o), so
+    // this is also the paper's Stable(α_next \ o).
+    if (!stableWithout(tree, cur, o)) continue;
+    // Stable(α_next): o itself must rest at its new pose, so that every vertex is valid.
+    {
+      Stopwatch watch(profile_.stability);
+      if (!sim_.stable(next)) continue;
+    }
+
+    const std::optional<JointVector> q_prev = tree.precedingConf(cur);  // PrecedingConf(α_cur)
+    const std::optional<JointVector> q_next =
+        connecting ? other->precedingConf(target_vertex) : std::nullopt;  // PrecedingConf(α')
+    std::optional<TreeEdge> edge;
+    JointPath link;
+    for (int attempt = 0; attempt < params_.move_attempts && !edge && !*ptc_; ++attempt) {
+      std::optional<GraspConfs> confs;
+      {
+        Stopwatch watch(profile_.grasps);
+        confs = motion_.sampleGraspConfs(tree[cur].arrangement, o, target[io], rng_);
+      }
+      if (!confs) continue;
+      TreeEdge e{o, confs->grasp, confs->pick, confs->place, {}, {}};
+      if (params_.motion_checks) {
+        Stopwatch watch(profile_.motion);
+        if (q_prev) {
+          std::optional<JointPath> transit =
+              motion_.transit(tree[cur].arrangement, *q_prev, e.pick);
+          if (!transit) continue;
+          e.transit = std::move(*transit);
+        }
+        std::optional<JointPath> transfer =
+            motion_.transfer(tree[cur].arrangement, o, e.grasp, e.pick, e.place);
+        if (!transfer) continue;
+        e.transfer = std::move(*transfer);
+        if (q_next) {
+          std::optional<JointPath> joined = motion_.transit(next, e.place, *q_next);
+          if (!joined) continue;
+          link = std::move(*joined);
+        }
+      }
+      edge = std::move(e);
+    }
+    if (!edge) continue;
+    ++profile_.moves_added;
+
+    if (connecting) {
+      // The edge joins α_cur to the other tree's α'.
+      connection_ = std::make_unique<Connection>(
+          Connection{&tree, cur, target_vertex, std::move(*edge), std::move(link)});
+      return {cur, true};
+    }
+    cur = tree.add(std::move(next), cur, std::move(*edge));
+    reportProgress();
+  }
+  return {cur, false};
+}
+
+// Algorithm 2: extend `tree` towards vertex `target_vertex` of `other` until it is reached or
+// an extension makes no progress.
+bool Sast::connect(ArrangementTree& tree, const ArrangementTree& other, int target_vertex) {
+  const Arrangement& target = other[target_vertex].arrangement;
+  for (;;) {
+    if (*ptc_) return false;
+    int nearest;
+    {
+      Stopwatch watch(profile_.nearest);
+      nearest = tree.nearest(target);
+    }
+    const ExtendResult next = extend(tree, nearest, target, &other, target_vertex);
+    if (next.reached) return true;
+    if (next.vertex == nearest) return false;
+  }
+}
+
+// Path: the start tree's branch from the root to the connection, the connecting edge, and the
+// goal tree's branch from the connection to the goal, in the direction of execution. An edge
+// (q, o, q') of the goal tree is executed backwards: TRANSIT to q', TRANSFER q' -> q. The
+// TRANSIT that leads to it is the one planned when the tree grew from that vertex towards the
+// connection (from q of that child edge to PrecedingConf of the vertex), reversed.
+Plan Sast::path(const ArrangementTree& start_tree, const ArrangementTree& goal_tree,
+                std::vector<StepEnds>& ends) const {
+  const Connection& c = *connection_;
+  const bool from_start = c.tree == &start_tree;
+  std::vector<int> s = start_tree.pathToRoot(from_start ? c.from : c.target);
+  std::reverse(s.begin(), s.end());
+  const std::vector<int> g = goal_tree.pathToRoot(from_start ? c.target : c.from);
+
+  Plan plan;
+  ends.clear();
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const TreeEdge& e = start_tree[s[k]].edge;
+    plan.arrangements.push_back(start_tree[s[k]].arrangement);
+    if (k == 0) continue;
+    plan.steps.push_back({e.object, e.grasp, e.transit, e.transfer});
+    ends.push_back({e.pick, e.place});
+  }
+  // The connecting step, and the TRANSIT that hands over to the goal tree's first edge.
+  const TreeEdge& e = c.edge;
+  JointPath handover;
+  if (from_start) {
+    plan.steps.push_back({e.object, e.grasp, e.transit, e.transfer});
+    ends.push_back({e.pick, e.place});
+    handover = c.link;
+  } else {
+    plan.steps.push_back({e.object, e.grasp, reversed(c.link), reversed(e.transfer)});
+    ends.push_back({e.place, e.pick});
+    handover = reversed(e.transit);
+  }
+  for (std::size_t j = 0; j < g.size(); ++j) {
+    const TreeVertex& v = goal_tree[g[j]];
+    plan.arrangements.push_back(v.arrangement);
+    if (j + 1 == g.size()) break;  // the goal root
+    JointPath transit = j == 0 ? handover : reversed(goal_tree[g[j - 1]].edge.transit);
+    plan.steps.push_back(
+        {v.edge.object, v.edge.grasp, std::move(transit), reversed(v.edge.transfer)});
+    ends.push_back({v.edge.place, v.edge.pick});
+  }
+  return plan;
+}
+
+// --no-motion-checks: plans the TRANSIT and TRANSFER of every step in the order of execution,
+// between the grasp configurations the search sampled.
+std::optional<std::string> Sast::planMotions(Plan& plan, const std::vector<StepEnds>& ends,
+                                             const JointVector& q_start) {
+  Stopwatch watch(profile_.motion);
+  JointVector q = q_start;
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    PlanStep& step = plan.steps[k];
+    const Arrangement& before = plan.arrangements[k];
+    const std::string& name = problem_.objects()[static_cast<std::size_t>(step.object)].name;
+    std::optional<JointPath> transit = motion_.transit(before, q, ends[k].pick);
+    if (!transit) return fmt::format("step {} ({}): no TRANSIT to the pick configuration", k, name);
+    std::optional<JointPath> transfer =
+        motion_.transfer(before, step.object, step.grasp, ends[k].pick, ends[k].place);
+    if (!transfer)
+      return fmt::format("step {} ({}): no TRANSFER to the place configuration", k, name);
+    step.transit = std::move(*transit);
+    step.transfer = std::move(*transfer);
+    q = ends[k].place;
+  }
+  return std::nullopt;
+}
+
+SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) {
+  started_ = now();
+  profile_ = {};
+  progress_ = std::move(progress);
+  connection_.reset();
+
+  SastResult result;
+  Plan& plan = result.plan;
+  auto finish = [&](SastStatus status, std::string reason) {
+    result.status = status;
+    result.reason = std::move(reason);
+    plan.problem = problem_.name();
+    plan.seed = params_.seed;
+    plan.joint_names = motion_.robot().jointNames();
+    plan.solved = status == SastStatus::Solved;
+    plan.stats.solve_time = now() - started_;
+    plan.stats.raw_length = plan.stats.length = static_cast<int>(plan.steps.size());
+    plan.stats.nodes = start_tree_ ? static_cast<int>(start_tree_->size() + goal_tree_->size()) : 0;
+    plan.stats.stability_checks = sim_.stabilityChecks();
+    plan.stats.motion_plans = motion_.motionPlans();
+    result.profile = profile_;
+    return result;
+  };
+
+  if (std::optional<std::string> why = invalidity(problem_.start())) {
+    return finish(SastStatus::InvalidStart, "start arrangement: " + *why);
+  }
+  const std::vector<double>& start = problem_.robot().start;
+  const JointVector q_start =
+      Eigen::Map<const Eigen::VectorXd>(start.data(), static_cast<Eigen::Index>(start.size()));
+  if (!motion_.robot().withinLimits(q_start)) {
+    return finish(SastStatus::InvalidStart, "robot.start: outside the joint limits");
+  }
+  if (std::optional<std::string> why = invalidity(problem_.goal())) {
+    return finish(SastStatus::InvalidGoal, "goal arrangement: " + *why);
+  }
+
+  ptc_ = std::make_unique<ompl::base::PlannerTerminationCondition>(
+      ompl::base::plannerOrTerminationCondition(
+          ompl::base::timedPlannerTerminationCondition(params_.time_limit),
+          ompl::base::PlannerTerminationCondition(
+              [interrupt] { return interrupt != nullptr && interrupt->load(); })));
+  start_tree_ = std::make_unique<ArrangementTree>(problem_.start(), q_start);     // T_a
+  goal_tree_ = std::make_unique<ArrangementTree>(problem_.goal(), std::nullopt);  // T_b
+  if (approxEqual(problem_.start(), problem_.goal(), 0.0)) {
+    plan.arrangements = {problem_.start()};
+    return finish(SastStatus::Solved, "");
+  }
+
+  // Algorithm 1.
+  bool solved = false;
+  {
+    ArrangementSampler sampler(problem_, params_.sampler, params_.seed);
+    ArrangementTree* a = start_tree_.get();
+    ArrangementTree* b = goal_tree_.get();
+    while (!*ptc_) {
+      std::optional<Arrangement> rand;  // SampleArrangement
+      {
+        Stopwatch watch(profile_.sample_wait);
+        rand = sampler.next(*ptc_);
+      }
+      if (!rand) break;
+      ++profile_.samples;
+      reportProgress();
+      int nearest;  // GetNearest(T_a, α_rand)
+      {
+        Stopwatch watch(profile_.nearest);
+        nearest = a->nearest(*rand);
+      }
+      const ExtendResult extended = extend(*a, nearest, *rand, nullptr, -1);
+      if (extended.vertex != nearest && connect(*b, *a, extended.vertex)) {
+        solved = true;
+        break;
+      }
+      std::swap(a, b);  // Swap(T_a, T_b)
+    }
+    profile_.sample_rounds = sampler.rounds();
+  }
+  if (!solved) {
+    if (interrupt != nullptr && interrupt->load()) {
+      return finish(SastStatus::Interrupted, "interrupted");
+    }
+    return finish(SastStatus::Timeout,
+                  fmt::format("no plan within the time limit of {} s", params_.time_limit));
+  }
+  std::vector<StepEnds> ends;
+  plan = path(*start_tree_, *goal_tree_, ends);
+  if (!params_.motion_checks) {
+    if (std::optional<std::string> why = planMotions(plan, ends, q_start)) {
+      return finish(SastStatus::MotionsInfeasible, *why);
+    }
+  }
+  return finish(SastStatus::Solved, "");
+}
+
+}  // namespace sast

@@ -1,0 +1,20 @@
+# Two cubes trade places: c0 and c1 swap spots A and B, which needs a third, free spot.
+name: swap2
+robot:
+  model: panda
+  base: {xyz: [0, 0, 0]}
+  start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+workspace:
+  min: [0.35, -0.25, 0.00]
+  max: [0.65,  0.25, 0.20]
+obstacles:
+  - {name: table, shape: box, size: [1.0, 1.2, 0.1], pose: {xyz: [0.5, 0, -0.05]}}
+objects:
+  - {name: c0, shape: box, size: [0.05, 0.05, 0.05], mass: 0.1}
+  - {name: c1, shape: box, size: [0.05, 0.05, 0.05], mass: 0.1}
+start:
+  c0: {xyz: [0.5, -0.1, 0.025]}
+  c1: {xyz: [0.5, 0.1, 0.025]}
+goal:
+  c0: {xyz: [0.5, 0.1, 0.025]}
+  c1: {xyz: [0.5, -0.1, 0.025]}

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `sast plan` as a user runs it: exit statuses, plan file written only when complete, --seed.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sast/core/problem_io.h"
+#include "sast/io/plan_io.h"
+
+namespace sast {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kData = std::string(SAST_TEST_DATA) + "/planner/";
+
+class PlanCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sast_plan_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Runs `sast plan ARGS`; the exit status, stdout in `out`.
+  int plan(const std::string& args) {
+    const std::string out_file = (dir_ / "stdout.txt").string();
+    const std::string cmd = std::string(SAST_EXECUTABLE) + " plan " + args + " >" + out_file +
+                            " 2>" + (dir_ / "stderr.txt").string();
+    const int raw = std::system(cmd.c_str());
+    std::ifstream in(out_file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    out = ss.str();
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+  std::string out;
+};
+
+TEST_F(PlanCli, SolvesAndWritesAPlanThatLoads) {
+  const std::string plan_file = path("plan.json");
+  ASSERT_EQ(plan(kData + "swap2.yaml --seed 1 --timeout 120 -o " + plan_file), 0) << out;
+  EXPECT_EQ(out.rfind("solved swap2", 0), 0u) << out;
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  const Plan p = loadPlan(plan_file, problem);
+  EXPECT_TRUE(p.solved);
+  EXPECT_EQ(p.seed, 1u);
+  EXPECT_GE(p.steps.size(), 3u);
+  EXPECT_EQ(p.stats.length, static_cast<int>(p.steps.size()));
+}
+
+TEST_F(PlanCli, TheSameSeedGivesTheSamePlan) {
+  ASSERT_EQ(plan(kData + "swap2.yaml --seed 5 --threads 1 -o " + path("a.json")), 0) << out;
+  ASSERT_EQ(plan(kData + "swap2.yaml --seed 5 --threads 1 -o " + path("b.json")), 0) << out;
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  const Plan a = loadPlan(path("a.json"), problem), b = loadPlan(path("b.json"), problem);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  EXPECT_EQ(a.stats.nodes, b.stats.nodes);
+  EXPECT_EQ(a.stats.stability_checks, b.stats.stability_checks);
+  for (std::size_t k = 0; k < a.arrangements.size(); ++k) {
+    EXPECT_TRUE(approxEqual(a.arrangements[k], b.arrangements[k], 1e-12)) << k;
+  }
+  for (std::size_t k = 0; k < a.steps.size(); ++k) {
+    EXPECT_EQ(a.steps[k].object, b.steps[k].object);
+    EXPECT_EQ(a.steps[k].transfer.size(), b.steps[k].transfer.size());
+  }
+}
+
+TEST_F(PlanCli, InvalidStartExitsOneWithoutAPlan) {
+  Problem::Data d = loadProblem(kData + "swap2.yaml").data();
+  d.start[1] = poseFromXyzRpy({0.52, -0.1, 0.025}, {0, 0, 0});
+  saveProblem(Problem(d), path("bad_start.yaml"));
+  EXPECT_EQ(plan(path("bad_start.yaml") + " -o " + path("plan.json")), 1) << out;
+  EXPECT_NE(out.find("invalid start"), std::string::npos) << out;
+  EXPECT_NE(out.find("intersect"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(path("plan.json")));
+}
+
+TEST_F(PlanCli, MalformedInputExitsTwo) {
+  std::ofstream(path("broken.yaml")) << "name: [unclosed\n";
+  EXPECT_EQ(plan(path("broken.yaml")), 2);
+  EXPECT_EQ(plan(path("missing.yaml")), 2);
+  EXPECT_EQ(plan(kData + "swap2.yaml --timeout -1"), 2);
+  EXPECT_EQ(plan(kData + "swap2.yaml --threads 0"), 2);
+}
+
+TEST_F(PlanCli, NoPlanWithinTheTimeLimitExitsThreeWithoutAPlan) {
+  Problem::Data d = loadProblem(kData + "swap2.yaml").data();
+  d.obstacles[0].shape.size = {3.0, 3.0, 0.1};
+  d.goal[1] = poseFromXyzRpy({1.3, 0.0, 0.025}, {0, 0, 0});  // beyond the Panda's reach
+  saveProblem(Problem(d), path("unreachable.yaml"));
+  EXPECT_EQ(plan(path("unreachable.yaml") + " --seed 1 --timeout 2 -o " + path("plan.json")), 3)
+      << out;
+  EXPECT_NE(out.find("no plan"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(path("plan.json")));
+}
+
+}  // namespace
+}  // namespace sast

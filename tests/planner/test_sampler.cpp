@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+
+#include "sast/core/problem_io.h"
+#include "sast/planner/sampler.h"
+
+namespace sast {
+namespace {
+
+const std::string kData = std::string(SAST_TEST_DATA) + "/planner/";
+
+TEST(SampleArrangement, ReturnsValidArrangementsInsideTheWorkspace) {
+  const Problem problem = loadProblem(kData + "reverse3.yaml");
+  Simulator sim(problem);
+  std::mt19937_64 rng(5);
+  int found = 0;
+  for (int round = 0; round < 30 && found < 5; ++round) {
+    const std::optional<Arrangement> a = sampleArrangement(sim, rng, SamplerParams{});
+    if (!a) continue;
+    ++found;
+    EXPECT_TRUE(sim.collisionFree(*a));
+    EXPECT_TRUE(sim.stable(*a));
+    for (const Pose& p : *a) {
+      for (int k = 0; k < 2; ++k) {
+        EXPECT_GE(p.translation()[k], problem.workspace().min[k]);
+        EXPECT_LE(p.translation()[k], problem.workspace().max[k]);
+      }
+      EXPECT_GT(p.translation().z(), 0.0);  // above the table top, not fallen through
+    }
+  }
+  EXPECT_EQ(found, 5);
+}
+
+std::vector<Arrangement> firstSamples(const Problem& problem, const SamplerParams& params,
+                                      std::uint64_t seed, int n) {
+  ArrangementSampler sampler(problem, params, seed);
+  const auto never = ompl::base::plannerNonTerminatingCondition();
+  std::vector<Arrangement> samples;
+  for (int i = 0; i < n; ++i) samples.push_back(*sampler.next(never));
+  return samples;
+}
+
+TEST(ArrangementSampler, OneThreadIsReproducibleFromTheSeed) {
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  const std::vector<Arrangement> a = firstSamples(problem, SamplerParams{}, 42, 3);
+  const std::vector<Arrangement> b = firstSamples(problem, SamplerParams{}, 42, 3);
+  const std::vector<Arrangement> c = firstSamples(problem, SamplerParams{}, 43, 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(approxEqual(a[i], b[i], 0.0)) << i;
+    EXPECT_FALSE(approxEqual(a[i], c[i], 1e-6)) << i;
+  }
+}
+
+TEST(ArrangementSampler, SeveralThreadsProduceDistinctSamples) {
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  SamplerParams params;
+  params.threads = 2;
+  const std::vector<Arrangement> s = firstSamples(problem, params, 1, 4);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    for (std::size_t j = i + 1; j < s.size(); ++j) EXPECT_FALSE(approxEqual(s[i], s[j], 1e-6));
+  }
+}
+
+TEST(ArrangementSampler, NextReturnsNothingOnceTerminated) {
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  ArrangementSampler sampler(problem, SamplerParams{}, 1);
+  EXPECT_FALSE(sampler.next(ompl::base::plannerAlwaysTerminatingCondition()).has_value());
+}
+
+}  // namespace
+}  // namespace sast

@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SAST end to end on small real problems with the Panda: real DART, real OMPL, fixed seeds.
+#include <gtest/gtest.h>
+
+#include "sast/core/problem_io.h"
+#include "sast/planner/sast.h"
+#include "sast/robot/robot.h"
+
+namespace sast {
+namespace {
+
+const std::string kData = std::string(SAST_TEST_DATA) + "/planner/";
+
+SastParams testParams(std::uint64_t seed, double time_limit) {
+  SastParams params;
+  params.seed = seed;
+  params.time_limit = time_limit;
+  return params;
+}
+
+/// Checks the plan's structure against the problem with components of its own (a fresh
+/// Simulator and Robot): arrangement chain, one object per step, chained and TCP-consistent
+/// configurations, valid arrangements.
+void expectConsistentPlan(const Problem& problem, const Plan& plan) {
+  ASSERT_TRUE(plan.solved);
+  ASSERT_EQ(plan.arrangements.size(), plan.steps.size() + 1);
+  EXPECT_TRUE(approxEqual(plan.arrangements.front(), problem.start(), 0.0));
+  EXPECT_TRUE(approxEqual(plan.arrangements.back(), problem.goal(), 0.0));
+  Simulator sim(problem);
+  Robot robot(problem.robot());
+  EXPECT_EQ(plan.joint_names, robot.jointNames());
+  JointVector q = Eigen::Map<const Eigen::VectorXd>(problem.robot().start.data(),
+                                                    static_cast<Eigen::Index>(robot.dof()));
+  for (std::size_t k = 0; k < plan.arrangements.size(); ++k) {
+    EXPECT_TRUE(sim.collisionFree(plan.arrangements[k])) << "arrangement " << k;
+    EXPECT_TRUE(sim.stable(plan.arrangements[k])) << "arrangement " << k;
+  }
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const PlanStep& step = plan.steps[k];
+    const Arrangement& before = plan.arrangements[k];
+    const Arrangement& after = plan.arrangements[k + 1];
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      const bool moved = !approxEqual(before[i], after[i], 1e-12);
+      EXPECT_EQ(moved, static_cast<int>(i) == step.object) << "step " << k << " object " << i;
+    }
+    ASSERT_FALSE(step.transit.empty()) << "step " << k;
+    ASSERT_FALSE(step.transfer.empty()) << "step " << k;
+    EXPECT_TRUE(step.transit.front().isApprox(q, 1e-9)) << "step " << k;
+    EXPECT_TRUE(step.transit.back().isApprox(step.transfer.front(), 1e-9)) << "step " << k;
+    const std::size_t o = static_cast<std::size_t>(step.object);
+    EXPECT_TRUE(approxEqual(robot.tcpPose(step.transfer.front()), before[o] * step.grasp, 1e-6))
+        << "step " << k;
+    EXPECT_TRUE(approxEqual(robot.tcpPose(step.transfer.back()), after[o] * step.grasp, 1e-6))
+        << "step " << k;
+    for (const JointPath* path : {&step.transit, &step.transfer}) {
+      for (const JointVector& w : *path) EXPECT_TRUE(robot.withinLimits(w)) << "step " << k;
+    }
+    q = step.transfer.back();
+  }
+}
+
+TEST(Sast, SwapsTwoCubes) {
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  Sast planner(problem, testParams(1, 120));
+  const SastResult result = planner.solve();
+  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
+  EXPECT_GE(result.plan.steps.size(), 3u);  // a swap needs a third place
+  EXPECT_EQ(result.plan.stats.length, static_cast<int>(result.plan.steps.size()));
+  EXPECT_GT(result.plan.stats.nodes, 2);
+  EXPECT_GT(result.plan.stats.stability_checks, 0u);
+  EXPECT_GT(result.plan.stats.motion_plans, 0u);
+  EXPECT_EQ(result.plan.seed, 1u);
+  expectConsistentPlan(problem, result.plan);
+}
+
+TEST(Sast, ReversesAStackOfThree) {
+  const Problem problem = loadProblem(kData + "reverse3.yaml");
+  Sast planner(problem, testParams(2, 300));
+  const SastResult result = planner.solve();
+  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
+  EXPECT_GE(result.plan.steps.size(), 6u);  // the fewest moves that reverse three cubes
+  expectConsistentPlan(problem, result.plan);
+}
+
+TEST(Sast, WithoutMotionChecksPlansTheMotionsAfterwards) {
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  SastParams params = testParams(3, 120);
+  params.motion_checks = false;
+  Sast planner(problem, params);
+  const SastResult result = planner.solve();
+  ASSERT_TRUE(result.status == SastStatus::Solved || result.status == SastStatus::MotionsInfeasible)
+      << statusName(result.status) << ": " << result.reason;
+  EXPECT_GT(result.plan.stats.motion_plans, 0u);
+  if (result.status == SastStatus::Solved) expectConsistentPlan(problem, result.plan);
+}
+
+TEST(Sast, InvalidStartIsReportedBeforeAnySearch) {
+  const Problem base = loadProblem(kData + "swap2.yaml");
+  Problem::Data overlapping = base.data();
+  overlapping.start[1] = poseFromXyzRpy({0.52, -0.1, 0.025}, {0, 0, 0});  // into c0
+  const Problem problem(overlapping);
+  Sast planner(problem, testParams(1, 60));
+  const SastResult result = planner.solve();
+  EXPECT_EQ(result.status, SastStatus::InvalidStart);
+  EXPECT_NE(result.reason.find("c0"), std::string::npos) << result.reason;
+  EXPECT_NE(result.reason.find("c1"), std::string::npos) << result.reason;
+  EXPECT_FALSE(result.plan.solved);
+  EXPECT_TRUE(result.plan.steps.empty());
+  EXPECT_EQ(result.plan.stats.nodes, 0);
+  EXPECT_EQ(result.plan.stats.motion_plans, 0u);
+}
+
+TEST(Sast, FloatingGoalCubeIsAnInvalidGoal) {
+  const Problem base = loadProblem(kData + "swap2.yaml");
+  Problem::Data floating = base.data();
+  floating.goal[0] = poseFromXyzRpy({0.5, 0.1, 0.2}, {0, 0, 0});
+  const Problem problem(floating);
+  Sast planner(problem, testParams(1, 60));
+  const SastResult result = planner.solve();
+  EXPECT_EQ(result.status, SastStatus::InvalidGoal);
+  EXPECT_NE(result.reason.find("not stable"), std::string::npos) << result.reason;
+  EXPECT_NE(result.reason.find("c0"), std::string::npos) << result.reason;
+  EXPECT_EQ(result.plan.stats.nodes, 0);
+}
+
+/// swap2 with c1's goal on the table but beyond the Panda's reach (0.855 m): unsolvable.
+Problem unreachableGoal() {
+  Problem::Data d = loadProblem(kData + "swap2.yaml").data();
+  d.obstacles[0].shape.size = {3.0, 3.0, 0.1};
+  d.goal[1] = poseFromXyzRpy({1.3, 0.0, 0.025}, {0, 0, 0});
+  return Problem(d);
+}
+
+TEST(Sast, TimeoutReturnsNoPlan) {
+  const Problem problem = unreachableGoal();
+  Sast planner(problem, testParams(1, 3));
+  const SastResult result = planner.solve();
+  EXPECT_EQ(result.status, SastStatus::Timeout);
+  EXPECT_FALSE(result.plan.solved);
+  EXPECT_TRUE(result.plan.steps.empty());
+  EXPECT_TRUE(result.plan.arrangements.empty());
+  EXPECT_GE(result.plan.stats.nodes, 2);
+  EXPECT_GE(result.plan.stats.solve_time, 3.0);
+}
+
+TEST(Sast, InterruptStopsTheSearch) {
+  const Problem problem = unreachableGoal();
+  Sast planner(problem, testParams(1, 300));
+  std::atomic<bool> interrupt{true};
+  const SastResult result = planner.solve(&interrupt);
+  EXPECT_EQ(result.status, SastStatus::Interrupted);
+  EXPECT_TRUE(result.plan.steps.empty());
+}
+
+TEST(Sast, ProgressReportsTreeSizes) {
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  Sast planner(problem, testParams(1, 120));
+  std::size_t calls = 0, largest = 0;
+  const SastResult result = planner.solve(nullptr, [&](const SastProgress& p) {
+    ++calls;
+    EXPECT_GE(p.start_tree, 1u);
+    EXPECT_GE(p.goal_tree, 1u);
+    largest = std::max(largest, p.start_tree + p.goal_tree);
+  });
+  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
+  EXPECT_GT(calls, 0u);
+  EXPECT_LE(largest, static_cast<std::size_t>(result.plan.stats.nodes));
+}
+
+}  // namespace
+}  // namespace sast
