@@ -6,6 +6,11 @@
 
 namespace sast {
 
+std::mt19937_64 makeRng(std::uint64_t seed, std::uint64_t stream) {
+  std::seed_seq seq{seed, stream};
+  return std::mt19937_64(seq);
+}
+
 Pose uniformPose(const Workspace& workspace, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Eigen::Vector3d xyz;
@@ -55,8 +60,7 @@ ArrangementSampler::~ArrangementSampler() {
 }
 
 void ArrangementSampler::run(int index, std::uint64_t seed) {
-  std::seed_seq seq{seed, static_cast<std::uint64_t>(index), std::uint64_t{0x5a5751}};
-  std::mt19937_64 rng(seq);
+  std::mt19937_64 rng = makeRng(seed, 1 + static_cast<std::uint64_t>(index));
   Simulator sim(problem_);
   for (;;) {
     {

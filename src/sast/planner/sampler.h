@@ -29,6 +29,10 @@ struct SamplerParams {
   std::size_t queue_size = 4;  ///< samples kept ready per thread
 };
 
+/// A generator for random stream `stream` of a run seeded with `seed`: distinct streams are
+/// independent, the same (seed, stream) always gives the same sequence.
+std::mt19937_64 makeRng(std::uint64_t seed, std::uint64_t stream);
+
 /// A pose uniformly distributed over the workspace bounds (object centre) and SO(3).
 Pose uniformPose(const Workspace& workspace, std::mt19937_64& rng);
 
@@ -40,7 +44,7 @@ std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rn
                                              const SamplerParams& params);
 
 /// A pool of params.threads threads, each producing settled arrangements with its own Simulator
-/// and random generator (derived from `seed` and the thread's index) into a queue. With one
+/// and random generator (makeRng(seed, 1 + thread index)) into a queue. With one
 /// thread the sequence of samples is a function of the seed alone.
 class ArrangementSampler {
  public:

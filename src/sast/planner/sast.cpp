@@ -66,7 +66,7 @@ Sast::Sast(const Problem& problem, SastParams params)
       params_(std::move(params)),
       sim_(problem),
       motion_(problem, params_.motion),
-      rng_(std::seed_seq{params_.seed, std::uint64_t{0x5a57}}) {}
+      rng_(makeRng(params_.seed, 0)) {}
 
 Sast::~Sast() = default;
 
