@@ -24,7 +24,7 @@ void addView(CLI::App& app, int& status);
 /// `sast validate PROBLEM PLAN`: checks a plan independently of the planner.
 void addValidate(CLI::App& app, int& status);
 /// `sast plan PROBLEM [-o PLAN] [--seed N] [--timeout S] [--threads T] [--no-simplify]
-/// [--no-motion-checks]`: solves a problem with SAST.
+/// [--no-motion-checks] [--html FILE]`: solves a problem with SAST.
 void addPlan(CLI::App& app, int& status);
 
 }  // namespace sast::cli

@@ -1,7 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <fmt/format.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -13,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "sast/core/problem_io.h"
+#include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
 #include "sast/planner/sast.h"
 
@@ -23,6 +22,7 @@ namespace {
 struct PlanOptions {
   std::string problem;
   std::string output;  ///< empty: no plan file
+  std::string html;    ///< empty: no replay
   std::optional<std::uint64_t> seed;
   double timeout = SastParams{}.time_limit;
   int threads = SamplerParams{}.threads;
@@ -62,12 +62,8 @@ int runPlan(const PlanOptions& opts) {
   params.time_limit = opts.timeout;
   params.sampler.threads = opts.threads;
   params.seed = opts.seed ? *opts.seed : std::random_device{}();
+  seedMotionPlanning(params.seed);  // OMPL's process-wide generator, before any OMPL object
   params.motion_checks = !opts.no_motion_checks;
-
-  // Process-wide state: OMPL's generators all derive from its global seed (never 0), and its
-  // per-query log lines would drown the summary.
-  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(params.seed % 0xfffffffbULL) + 1);
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
   Sast planner(problem, params);
   interrupted = false;
@@ -79,6 +75,7 @@ int runPlan(const PlanOptions& opts) {
   }
   std::signal(SIGINT, previous);
 
+  std::cerr << "profile: " << profileSummary(result.profile) << "\n";
   const PlanStats& stats = result.plan.stats;
   const std::string counts =
       fmt::format("{} nodes, {} stability checks, {} motion plans, seed {}", stats.nodes,
@@ -86,6 +83,7 @@ int runPlan(const PlanOptions& opts) {
   switch (result.status) {
     case SastStatus::Solved:
       if (!opts.output.empty()) savePlan(result.plan, problem, opts.output);
+      if (!opts.html.empty()) saveHtmlView(problem, &result.plan, opts.html);
       std::cout << fmt::format(
           "solved {} in {:.1f} s: {} steps, {}{}\n", problem.name(), stats.solve_time, stats.length,
           counts, opts.no_motion_checks ? "; motions planned afterwards: feasible" : "");
@@ -118,6 +116,9 @@ void addPlan(CLI::App& app, int& status) {
   cmd->add_option("problem", opts->problem, "problem file (YAML)")->required();
   cmd->add_option("-o,--output", opts->output,
                   "plan file (JSON), written only when a complete plan is found");
+  cmd->add_option("--html", opts->html,
+                  "self-contained 3D replay of the plan (as `sast view`), written only when a "
+                  "complete plan is found");
   cmd->add_option("--seed", opts->seed,
                   "random seed (default: drawn at random and reported); with --threads 1 the "
                   "same seed gives the same search");

@@ -94,7 +94,8 @@ TEST_F(PlanCli, MalformedInputExitsTwo) {
 
 TEST_F(PlanCli, NoPlanWithinTheTimeLimitExitsThreeWithoutAPlan) {
   Problem::Data d = loadProblem(kData + "swap2.yaml").data();
-  d.obstacles[0].shape.size = {3.0, 3.0, 0.1};
+  d.obstacles[0].shape.size = {1.6, 1.0, 0.1};  // x from 0.2 to 1.8
+  d.obstacles[0].pose.translation().x() = 1.0;
   d.goal[1] = poseFromXyzRpy({1.3, 0.0, 0.025}, {0, 0, 0});  // beyond the Panda's reach
   saveProblem(Problem(d), path("unreachable.yaml"));
   EXPECT_EQ(plan(path("unreachable.yaml") + " --seed 1 --timeout 2 -o " + path("plan.json")), 3)

@@ -126,7 +126,8 @@ TEST(Sast, FloatingGoalCubeIsAnInvalidGoal) {
 /// swap2 with c1's goal on the table but beyond the Panda's reach (0.855 m): unsolvable.
 Problem unreachableGoal() {
   Problem::Data d = loadProblem(kData + "swap2.yaml").data();
-  d.obstacles[0].shape.size = {3.0, 3.0, 0.1};
+  d.obstacles[0].shape.size = {1.6, 1.0, 0.1};  // x from 0.2 to 1.8
+  d.obstacles[0].pose.translation().x() = 1.0;
   d.goal[1] = poseFromXyzRpy({1.3, 0.0, 0.025}, {0, 0, 0});
   return Problem(d);
 }

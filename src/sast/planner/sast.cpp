@@ -61,6 +61,16 @@ const char* statusName(SastStatus status) {
   return "?";
 }
 
+std::string profileSummary(const SastProfile& p) {
+  return fmt::format(
+      "time (s): sample wait {:.2f}, nearest {:.3f}, collision {:.2f}, stability {:.2f}, "
+      "grasps {:.2f}, motion {:.2f}; {} samples of {} rounds, {} extends, {} moves: {} "
+      "collide, {} unstable, {} without grasp, {} without motion, {} edges",
+      p.sample_wait, p.nearest, p.collision, p.stability, p.grasps, p.motion, p.samples,
+      p.sample_rounds, p.extends, p.moves, p.collisions, p.unstable, p.no_grasp, p.no_motion,
+      p.edges);
+}
+
 Sast::Sast(const Problem& problem, SastParams params)
     : problem_(problem),
       params_(std::move(params)),
@@ -89,13 +99,14 @@ void Sast::reportProgress() {
   if (progress_) progress_({now() - started_, start_tree_->size(), goal_tree_->size()});
 }
 
-bool Sast::stableWithout(ArrangementTree& tree, int vertex, int object) {
-  signed char& memo = tree[vertex].stable_without[static_cast<std::size_t>(object)];
-  if (memo < 0) {
-    Stopwatch watch(profile_.stability);
-    memo = sim_.stableWithout(tree[vertex].arrangement, object) ? 1 : 0;
-  }
-  return memo == 1;
+// Stable(α_cur \ o), memoised per vertex and object. α_next \ o is the same arrangement (α_next
+// differs from α_cur only in o), so this is also the paper's check Stable(α_next \ o). Then
+// Stable(α_next): o must rest at its new pose too, so that every vertex is a valid arrangement.
+bool Sast::stableMove(ArrangementTree& tree, int cur, int o, const Arrangement& next) {
+  Stopwatch watch(profile_.stability);
+  signed char& memo = tree[cur].stable_without[static_cast<std::size_t>(o)];
+  if (memo < 0) memo = sim_.stableWithout(tree[cur].arrangement, o) ? 1 : 0;
+  return memo == 1 && sim_.stable(next);
 }
 
 // Algorithm 3. `other` and `target_vertex` are set for connectTarget = true: `target` is then
@@ -115,7 +126,7 @@ Sast::ExtendResult Sast::extend(ArrangementTree& tree, int from, const Arrangeme
     // An object already at its target pose needs no move (the paper would add a null move,
     // which its simplification's third case removes again).
     if (approxEqual(tree[cur].arrangement[io], target[io], 0.0)) continue;
-    ++profile_.moves_tried;
+    ++profile_.moves;
     // α_next = α_cur with o at α'[o]
     Arrangement next = tree[cur].arrangement;
     next[io] = target[io];
@@ -125,52 +136,45 @@ Sast::ExtendResult Sast::extend(ArrangementTree& tree, int from, const Arrangeme
     // CollisionFree(α_next)
     {
       Stopwatch watch(profile_.collision);
-      if (!sim_.collisionFree(next)) continue;
+      if (!sim_.collisionFree(next)) {
+        ++profile_.collisions;
+        continue;
+      }
     }
-    // Stable(α_cur \ o). α_next \ o is the same arrangement (the two differ only in o), so
-    // this is also the paper's Stable(α_next \ o).
-    if (!stableWithout(tree, cur, o)) continue;
-    // Stable(α_next): o itself must rest at its new pose, so that every vertex is valid.
-    {
-      Stopwatch watch(profile_.stability);
-      if (!sim_.stable(next)) continue;
-    }
-
     const std::optional<JointVector> q_prev = tree.precedingConf(cur);  // PrecedingConf(α_cur)
     const std::optional<JointVector> q_next =
         connecting ? other->precedingConf(target_vertex) : std::nullopt;  // PrecedingConf(α')
     std::optional<TreeEdge> edge;
     JointPath link;
+    bool stable = false;
     for (int attempt = 0; attempt < params_.move_attempts && !edge && !*ptc_; ++attempt) {
+      // SampleGraspConfs: before the stability checks, which cost far more.
       std::optional<GraspConfs> confs;
       {
         Stopwatch watch(profile_.grasps);
         confs = motion_.sampleGraspConfs(tree[cur].arrangement, o, target[io], rng_);
       }
-      if (!confs) continue;
+      if (!confs) {
+        ++profile_.no_grasp;
+        continue;
+      }
+      if (!stable) {
+        if (!stableMove(tree, cur, o, next)) {
+          ++profile_.unstable;
+          break;
+        }
+        stable = true;
+      }
       TreeEdge e{o, confs->grasp, confs->pick, confs->place, {}, {}};
-      if (params_.motion_checks) {
-        Stopwatch watch(profile_.motion);
-        if (q_prev) {
-          std::optional<JointPath> transit =
-              motion_.transit(tree[cur].arrangement, *q_prev, e.pick);
-          if (!transit) continue;
-          e.transit = std::move(*transit);
-        }
-        std::optional<JointPath> transfer =
-            motion_.transfer(tree[cur].arrangement, o, e.grasp, e.pick, e.place);
-        if (!transfer) continue;
-        e.transfer = std::move(*transfer);
-        if (q_next) {
-          std::optional<JointPath> joined = motion_.transit(next, e.place, *q_next);
-          if (!joined) continue;
-          link = std::move(*joined);
-        }
+      if (params_.motion_checks &&
+          !planEdgeMotions(tree[cur].arrangement, next, q_prev, q_next, e, link)) {
+        ++profile_.no_motion;
+        continue;
       }
       edge = std::move(e);
     }
     if (!edge) continue;
-    ++profile_.moves_added;
+    ++profile_.edges;
 
     if (connecting) {
       // The edge joins α_cur to the other tree's α'.
@@ -182,6 +186,28 @@ Sast::ExtendResult Sast::extend(ArrangementTree& tree, int from, const Arrangeme
     reportProgress();
   }
   return {cur, false};
+}
+
+// Alg. 3 lines 10-11 and 14-15: TRANSIT(α_cur, q'_prev, q) and TRANSFER(α_cur, o, q, q',
+// α_next) into `e`; when connecting, TRANSIT(α_next, q', q'_next) into `link`.
+bool Sast::planEdgeMotions(const Arrangement& cur, const Arrangement& next,
+                           const std::optional<JointVector>& q_prev,
+                           const std::optional<JointVector>& q_next, TreeEdge& e, JointPath& link) {
+  Stopwatch watch(profile_.motion);
+  if (q_prev) {
+    std::optional<JointPath> transit = motion_.transit(cur, *q_prev, e.pick);
+    if (!transit) return false;
+    e.transit = std::move(*transit);
+  }
+  std::optional<JointPath> transfer = motion_.transfer(cur, e.object, e.grasp, e.pick, e.place);
+  if (!transfer) return false;
+  e.transfer = std::move(*transfer);
+  if (q_next) {
+    std::optional<JointPath> joined = motion_.transit(next, e.place, *q_next);
+    if (!joined) return false;
+    link = std::move(*joined);
+  }
+  return true;
 }
 
 // Algorithm 2: extend `tree` towards vertex `target_vertex` of `other` until it is reached or

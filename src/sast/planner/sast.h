@@ -63,9 +63,16 @@ struct SastProfile {
   std::size_t samples = 0;        ///< arrangements taken from the sampler
   std::size_t sample_rounds = 0;  ///< sampling rounds run by the sampler threads
   std::size_t extends = 0;        ///< Extend calls
-  std::size_t moves_tried = 0;    ///< object moves attempted in Extend
-  std::size_t moves_added = 0;    ///< object moves that became edges
+  std::size_t moves = 0;          ///< object moves attempted in Extend
+  std::size_t collisions = 0;     ///< moves rejected by CollisionFree(α_next)
+  std::size_t unstable = 0;       ///< moves rejected by Stable(α_cur \ o) or Stable(α_next)
+  std::size_t no_grasp = 0;       ///< SampleGraspConfs failures
+  std::size_t no_motion = 0;      ///< TRANSIT / TRANSFER failures (connecting TRANSIT included)
+  std::size_t edges = 0;          ///< moves that became edges
 };
+
+/// One line: where the time went and how the moves fared.
+std::string profileSummary(const SastProfile& profile);
 
 /// Progress of a running search, for display.
 struct SastProgress {
@@ -111,8 +118,11 @@ class Sast {
   std::optional<std::string> invalidity(const Arrangement& a);
   ExtendResult extend(ArrangementTree& tree, int from, const Arrangement& target,
                       const ArrangementTree* other, int target_vertex);
+  bool planEdgeMotions(const Arrangement& cur, const Arrangement& next,
+                       const std::optional<JointVector>& q_prev,
+                       const std::optional<JointVector>& q_next, TreeEdge& e, JointPath& link);
   bool connect(ArrangementTree& tree, const ArrangementTree& other, int target_vertex);
-  bool stableWithout(ArrangementTree& tree, int vertex, int object);
+  bool stableMove(ArrangementTree& tree, int cur, int o, const Arrangement& next);
   /// The pick and place configurations of a plan step, in the direction of execution.
   struct StepEnds {
     JointVector pick, place;

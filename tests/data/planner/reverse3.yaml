@@ -8,7 +8,7 @@ workspace:
   min: [0.35, -0.25, 0.00]
   max: [0.65,  0.25, 0.20]
 obstacles:
-  - {name: table, shape: box, size: [1.0, 1.2, 0.1], pose: {xyz: [0.5, 0, -0.05]}}
+  - {name: table, shape: box, size: [0.8, 1.0, 0.1], pose: {xyz: [0.6, 0, -0.05]}}  # clear of the robot base
 objects:
   - {name: c0, shape: box, size: [0.05, 0.05, 0.05], mass: 0.1}
   - {name: c1, shape: box, size: [0.05, 0.05, 0.05], mass: 0.1}
