@@ -47,8 +47,13 @@ class PlanCli : public ::testing::Test {
 
 TEST_F(PlanCli, SolvesAndWritesAPlanThatLoads) {
   const std::string plan_file = path("plan.json");
-  ASSERT_EQ(plan(kData + "swap2.yaml --seed 1 --timeout 120 -o " + plan_file), 0) << out;
+  const std::string html_file = path("plan.html");
+  ASSERT_EQ(
+      plan(kData + "swap2.yaml --seed 1 --timeout 120 -o " + plan_file + " --html " + html_file), 0)
+      << out;
   EXPECT_EQ(out.rfind("solved swap2", 0), 0u) << out;
+  ASSERT_TRUE(fs::exists(html_file));
+  EXPECT_GT(fs::file_size(html_file), 1000u);
   const Problem problem = loadProblem(kData + "swap2.yaml");
   const Plan p = loadPlan(plan_file, problem);
   EXPECT_TRUE(p.solved);
@@ -78,10 +83,13 @@ TEST_F(PlanCli, InvalidStartExitsOneWithoutAPlan) {
   Problem::Data d = loadProblem(kData + "swap2.yaml").data();
   d.start[1] = poseFromXyzRpy({0.52, -0.1, 0.025}, {0, 0, 0});
   saveProblem(Problem(d), path("bad_start.yaml"));
-  EXPECT_EQ(plan(path("bad_start.yaml") + " -o " + path("plan.json")), 1) << out;
+  EXPECT_EQ(
+      plan(path("bad_start.yaml") + " -o " + path("plan.json") + " --html " + path("plan.html")), 1)
+      << out;
   EXPECT_NE(out.find("invalid start"), std::string::npos) << out;
   EXPECT_NE(out.find("intersect"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(path("plan.json")));
+  EXPECT_FALSE(fs::exists(path("plan.html")));
 }
 
 TEST_F(PlanCli, MalformedInputExitsTwo) {
