@@ -4,7 +4,7 @@
 
 #include "sast/core/problem_io.h"
 #include "sast/planner/sast.h"
-#include "sast/robot/robot.h"
+#include "sast/validate/validator.h"
 
 namespace sast {
 namespace {
@@ -18,45 +18,12 @@ SastParams testParams(std::uint64_t seed, double time_limit) {
   return params;
 }
 
-/// Checks the plan's structure against the problem with components of its own (a fresh
-/// Simulator and Robot): arrangement chain, one object per step, chained and TCP-consistent
-/// configurations, valid arrangements.
-void expectConsistentPlan(const Problem& problem, const Plan& plan) {
+/// The plan as the independent validator (`sast validate`) judges it, replay included.
+void expectValidPlan(const Problem& problem, const Plan& plan) {
   ASSERT_TRUE(plan.solved);
-  ASSERT_EQ(plan.arrangements.size(), plan.steps.size() + 1);
-  EXPECT_TRUE(approxEqual(plan.arrangements.front(), problem.start(), 0.0));
-  EXPECT_TRUE(approxEqual(plan.arrangements.back(), problem.goal(), 0.0));
-  Simulator sim(problem);
-  Robot robot(problem.robot());
-  EXPECT_EQ(plan.joint_names, robot.jointNames());
-  JointVector q = Eigen::Map<const Eigen::VectorXd>(problem.robot().start.data(),
-                                                    static_cast<Eigen::Index>(robot.dof()));
-  for (std::size_t k = 0; k < plan.arrangements.size(); ++k) {
-    EXPECT_TRUE(sim.collisionFree(plan.arrangements[k])) << "arrangement " << k;
-    EXPECT_TRUE(sim.stable(plan.arrangements[k])) << "arrangement " << k;
-  }
-  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
-    const PlanStep& step = plan.steps[k];
-    const Arrangement& before = plan.arrangements[k];
-    const Arrangement& after = plan.arrangements[k + 1];
-    for (std::size_t i = 0; i < before.size(); ++i) {
-      const bool moved = !approxEqual(before[i], after[i], 1e-12);
-      EXPECT_EQ(moved, static_cast<int>(i) == step.object) << "step " << k << " object " << i;
-    }
-    ASSERT_FALSE(step.transit.empty()) << "step " << k;
-    ASSERT_FALSE(step.transfer.empty()) << "step " << k;
-    EXPECT_TRUE(step.transit.front().isApprox(q, 1e-9)) << "step " << k;
-    EXPECT_TRUE(step.transit.back().isApprox(step.transfer.front(), 1e-9)) << "step " << k;
-    const std::size_t o = static_cast<std::size_t>(step.object);
-    EXPECT_TRUE(approxEqual(robot.tcpPose(step.transfer.front()), before[o] * step.grasp, 1e-6))
-        << "step " << k;
-    EXPECT_TRUE(approxEqual(robot.tcpPose(step.transfer.back()), after[o] * step.grasp, 1e-6))
-        << "step " << k;
-    for (const JointPath* path : {&step.transit, &step.transfer}) {
-      for (const JointVector& w : *path) EXPECT_TRUE(robot.withinLimits(w)) << "step " << k;
-    }
-    q = step.transfer.back();
-  }
+  EXPECT_EQ(plan.stats.length, static_cast<int>(plan.steps.size()));
+  const ValidationResult check = validatePlan(problem, plan);
+  EXPECT_TRUE(check.valid) << check.message;
 }
 
 TEST(Sast, SwapsTwoCubes) {
@@ -65,12 +32,11 @@ TEST(Sast, SwapsTwoCubes) {
   const SastResult result = planner.solve();
   ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
   EXPECT_GE(result.plan.steps.size(), 3u);  // a swap needs a third place
-  EXPECT_EQ(result.plan.stats.length, static_cast<int>(result.plan.steps.size()));
   EXPECT_GT(result.plan.stats.nodes, 2);
   EXPECT_GT(result.plan.stats.stability_checks, 0u);
   EXPECT_GT(result.plan.stats.motion_plans, 0u);
   EXPECT_EQ(result.plan.seed, 1u);
-  expectConsistentPlan(problem, result.plan);
+  expectValidPlan(problem, result.plan);
 }
 
 TEST(Sast, ReversesAStackOfThree) {
@@ -79,7 +45,7 @@ TEST(Sast, ReversesAStackOfThree) {
   const SastResult result = planner.solve();
   ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
   EXPECT_GE(result.plan.steps.size(), 6u);  // the fewest moves that reverse three cubes
-  expectConsistentPlan(problem, result.plan);
+  expectValidPlan(problem, result.plan);
 }
 
 TEST(Sast, WithoutMotionChecksPlansTheMotionsAfterwards) {
@@ -91,7 +57,7 @@ TEST(Sast, WithoutMotionChecksPlansTheMotionsAfterwards) {
   ASSERT_TRUE(result.status == SastStatus::Solved || result.status == SastStatus::MotionsInfeasible)
       << statusName(result.status) << ": " << result.reason;
   EXPECT_GT(result.plan.stats.motion_plans, 0u);
-  if (result.status == SastStatus::Solved) expectConsistentPlan(problem, result.plan);
+  if (result.status == SastStatus::Solved) expectValidPlan(problem, result.plan);
 }
 
 TEST(Sast, InvalidStartIsReportedBeforeAnySearch) {
