@@ -141,6 +141,10 @@ TEST(PlanIo, RejectsMalformedJson) {
   std::string huge = edited([](Json& d) { d["stats"]["solve_time"] = 1.5; });
   huge.replace(huge.find("\"solve_time\":1.5"), 16, "\"solve_time\":1e999");
   expectError(huge, "(top level)", "number overflow");
+  // A key given twice is an error, not the last one winning.
+  std::string twice = planToJson(samplePlan(), problem());
+  twice.replace(twice.find("\"solved\": true"), 14, "\"solved\": true, \"solved\": false");
+  expectError(twice, "(top level)", "key 'solved' given twice");
 }
 
 TEST(PlanIo, RejectsUnknownAndMissingKeys) {

@@ -253,8 +253,18 @@ void savePlan(const Plan& plan, const Problem& problem, const std::string& path)
 
 Plan parsePlan(const std::string& json, const std::string& file, const Problem& problem) {
   Json doc;
+  // nlohmann keeps the last of a key given twice; a typo'd duplicate must not pass silently.
+  std::vector<std::set<std::string>> keys;  // of each object being parsed
+  const auto unique_keys = [&](int, Json::parse_event_t event, Json& parsed) {
+    if (event == Json::parse_event_t::object_start) keys.emplace_back();
+    if (event == Json::parse_event_t::object_end) keys.pop_back();
+    if (event == Json::parse_event_t::key && !keys.back().insert(parsed.get<std::string>()).second)
+      throw InputError(file + ": (top level): malformed JSON: key '" + parsed.get<std::string>() +
+                       "' given twice in one object");
+    return true;
+  };
   try {
-    doc = Json::parse(json);
+    doc = Json::parse(json, unique_keys);
   } catch (const Json::exception& e) {  // syntax errors, numbers out of range
     throw InputError(file + ": (top level): malformed JSON: " + std::string(e.what()));
   }
