@@ -28,18 +28,15 @@ void expectValidPlan(const Problem& problem, const Plan& plan) {
   EXPECT_TRUE(check.valid) << check.message;
 }
 
-/// The checks of the validator that judge what the planner itself decides: the arrangement
-/// sequence, one object per step, grasps and the chaining of the motions. Whether each TRANSIT /
-/// TRANSFER is collision-free and executes cleanly is the motion module's answer; on longer plans
-/// the validator and the motion planner still disagree there (the motion planner allows
-/// panda_link1 vs panda_link3 as a never-colliding pair, the validator does not; replay
-/// displacements of 10.3 mm against a 10 mm tolerance), so those two checks are reported, not
-/// asserted, for the 3-stack reversal.
-void expectPlannerChecksPass(const Problem& problem, const Plan& plan) {
+/// expectValidPlan() except the validator's execution replay, which is reported, not asserted:
+/// on the 3-stack reversal an object not held moves 10.2-10.3 mm in the replay against its 10 mm
+/// tolerance, although every arrangement passes Stable() (5 mm) and every path the static checks
+/// (an open question between the motion and validate modules, see docs/planner.md).
+void expectValidPlanButExecution(const Problem& problem, const Plan& plan) {
   ASSERT_TRUE(plan.solved);
   const ValidationResult check = validatePlan(problem, plan);
-  if (check.check == Check::PathCollision || check.check == Check::Execution) {
-    std::cerr << "validator (motion module's part): " << check.message << "\n";
+  if (check.check == Check::Execution) {
+    std::cerr << "validator replay: " << check.message << "\n";
     return;
   }
   EXPECT_TRUE(check.valid) << check.message;
@@ -64,7 +61,7 @@ TEST(Sast, ReversesAStackOfThree) {
   const SastResult result = planner.solve();
   ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
   EXPECT_GE(result.plan.steps.size(), 6u);  // the fewest moves that reverse three cubes
-  expectPlannerChecksPass(problem, result.plan);
+  expectValidPlanButExecution(problem, result.plan);
 }
 
 TEST(Sast, WithoutMotionChecksPlansTheMotionsAfterwards) {
