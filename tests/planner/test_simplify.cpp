@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Plan simplification on plans with redundant moves (built by hand, and by the planner), each
+// result checked by the independent validator.
+#include <gtest/gtest.h>
+
+#include <utility>
+
+#include "../validate/hand_plan.h"
+#include "sast/core/problem_io.h"
+#include "sast/planner/sast.h"
+#include "sast/planner/simplify.h"
+#include "sast/validate/validator.h"
+
+namespace sast {
+namespace {
+
+/// OMPL's process-wide seed, set before any test builds a motion planner: a whole-binary run
+/// is reproducible.
+const bool kOmplSeeded = (seedMotionPlanning(1), true);
+
+const Problem& problem() {
+  static const Problem p = loadProblem(std::string(SAST_TEST_DATA) + "/simplify/stack_swap.yaml");
+  return p;
+}
+
+constexpr int kC0 = 0, kC1 = 1;
+
+Pose at(double x, double y, double z) { return poseFromXyzRpy({x, y, z}, {0, 0, 0}); }
+
+const Pose kBottom = at(0.50, 0.00, 0.025), kTop = at(0.50, 0.00, 0.075);
+const Pose kT1 = at(0.45, 0.15, 0.025), kT2 = at(0.45, -0.15, 0.025), kT3 = at(0.58, 0.15, 0.025);
+
+/// The arrangements from the start through each move (object, new pose) in turn.
+std::vector<Arrangement> chain(const std::vector<std::pair<int, Pose>>& moves) {
+  std::vector<Arrangement> out{problem().start()};
+  for (const auto& [object, pose] : moves) {
+    out.push_back(out.back());
+    out.back()[static_cast<std::size_t>(object)] = pose;
+  }
+  return out;
+}
+
+/// The fewest moves: c1 aside, c0 aside, c1 to the bottom, c0 on top.
+const std::vector<std::pair<int, Pose>> kShortest = {
+    {kC1, kT3}, {kC0, kT2}, {kC1, kBottom}, {kC0, kTop}};
+
+std::vector<int> objects(const Plan& plan) {
+  std::vector<int> out;
+  for (const PlanStep& s : plan.steps) out.push_back(s.object);
+  return out;
+}
+
+void expectValid(const Plan& plan) {
+  const ValidationResult v = validatePlan(problem(), plan);
+  EXPECT_TRUE(v.valid) << v.message;
+}
+
+Plan simplify(const Plan& plan, SimplifyReport& report) {
+  PlanSimplifier simplifier(problem());
+  return simplifier.simplify(plan, 1, &report);
+}
+
+TEST(Simplify, MergesTwoMovesOfAnObjectInARow) {
+  // c1 is put down twice on its way aside.
+  const Plan plan = test::handPlan(
+      problem(), chain({{kC1, kT1}, {kC1, kT3}, {kC0, kT2}, {kC1, kBottom}, {kC0, kTop}}));
+  expectValid(plan);
+  SimplifyReport report;
+  const Plan out = simplify(plan, report);
+  EXPECT_EQ(objects(out), (std::vector<int>{kC1, kC0, kC1, kC0}));
+  ASSERT_EQ(out.arrangements.size(), 5u);
+  EXPECT_TRUE(approxEqual(out.arrangements[1][kC1], kT3));  // straight to the second place
+  EXPECT_TRUE(approxEqual(out.arrangements.front(), problem().start()));
+  EXPECT_TRUE(approxEqual(out.arrangements.back(), problem().goal()));
+  EXPECT_EQ(out.stats.raw_length, 5);
+  EXPECT_EQ(out.stats.length, 4);
+  EXPECT_GT(out.stats.simplify_time, 0);
+  EXPECT_EQ(report.kept, 1);
+  // The four-move plan's own changes were all tried and refused: c1 cannot stay on c0 while c0
+  // moves, nor go to the bottom before c0 leaves; c0 cannot stay while c1 comes down on it, nor
+  // float on top before c1 is under it.
+  EXPECT_EQ(report.tried, 1 + 4);
+  EXPECT_GT(report.stability_checks, 0u);
+  EXPECT_GT(report.motion_plans, 0u);
+  expectValid(out);
+}
+
+TEST(Simplify, AMoveThereAndBackGoesEntirely) {
+  // c1 goes to T1 and back onto c0 (a null move once merged), then on as in the shortest plan.
+  std::vector<std::pair<int, Pose>> moves = {{kC1, at(0.40, 0.10, 0.025)}, {kC1, kTop}};
+  moves.insert(moves.end(), kShortest.begin(), kShortest.end());
+  const Plan plan = test::handPlan(problem(), chain(moves));
+  expectValid(plan);
+  SimplifyReport report;
+  const Plan out = simplify(plan, report);
+  EXPECT_EQ(objects(out), (std::vector<int>{kC1, kC0, kC1, kC0}));
+  EXPECT_EQ(out.stats.length, 4);
+  EXPECT_EQ(report.kept, 1);  // both moves in one change
+  expectValid(out);
+}
+
+TEST(Simplify, RemovesAMoveThatPlacesWhereItPicks) {
+  const Plan shortest = test::handPlan(problem(), chain(kShortest));
+  // After step 0 the hand still holds c1 at T3: pick it there and put it back.
+  Plan plan = shortest;
+  const JointVector q = shortest.steps[0].transfer.back();
+  plan.steps.insert(plan.steps.begin() + 1, PlanStep{kC1, shortest.steps[0].grasp, {q}, {q}});
+  plan.arrangements.insert(plan.arrangements.begin() + 1, plan.arrangements[1]);
+  SimplifyReport report;
+  const Plan out = simplify(plan, report);
+  EXPECT_EQ(report.kept, 1);
+  ASSERT_EQ(out.steps.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {  // nothing else changed, nothing was replanned
+    EXPECT_EQ(out.steps[k].transit, shortest.steps[k].transit) << k;
+    EXPECT_EQ(out.steps[k].transfer, shortest.steps[k].transfer) << k;
+  }
+  expectValid(out);
+}
+
+TEST(Simplify, KeepsAPlanWithoutRedundantMoves) {
+  const Plan plan = test::handPlan(problem(), chain(kShortest));
+  SimplifyReport report;
+  const Plan out = simplify(plan, report);
+  EXPECT_EQ(report.kept, 0);
+  EXPECT_EQ(report.tried, 4);
+  ASSERT_EQ(out.arrangements.size(), plan.arrangements.size());
+  for (std::size_t k = 0; k < out.arrangements.size(); ++k) {
+    EXPECT_TRUE(approxEqual(out.arrangements[k], plan.arrangements[k], 0.0)) << k;
+  }
+  ASSERT_EQ(out.steps.size(), plan.steps.size());
+  for (std::size_t k = 0; k < out.steps.size(); ++k) {
+    EXPECT_EQ(out.steps[k].transit, plan.steps[k].transit) << k;
+  }
+}
+
+// The planner's plans go through the same code; their motions come from the motion planner,
+// which the validator may judge differently, so this checks what simplification itself
+// guarantees: a chain of valid arrangements from start to goal, one object per step, and
+// motions that start where the arm is.
+TEST(Simplify, APlannerMadePlanStaysAChainOfValidMoves) {
+  const Problem swap = loadProblem(std::string(SAST_TEST_DATA) + "/planner/swap2.yaml");
+  SastParams params;
+  params.seed = 2;
+  params.time_limit = 120;
+  params.sampler.threads = 1;
+  Sast planner(swap, params);
+  const SastResult result = planner.solve();
+  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
+  PlanSimplifier simplifier(swap);
+  const Plan out = simplifier.simplify(result.plan, params.seed);
+  EXPECT_GE(out.stats.length, 3);  // a swap needs a third place
+  EXPECT_LE(out.stats.length, result.plan.stats.length);
+  EXPECT_EQ(out.stats.raw_length, result.plan.stats.length);
+  EXPECT_EQ(out.stats.nodes, result.plan.stats.nodes);
+  EXPECT_EQ(out.stats.solve_time, result.plan.stats.solve_time);
+
+  ASSERT_EQ(out.arrangements.size(), out.steps.size() + 1);
+  EXPECT_TRUE(approxEqual(out.arrangements.front(), swap.start(), 0.0));
+  EXPECT_TRUE(approxEqual(out.arrangements.back(), swap.goal(), 0.0));
+  Simulator sim(swap);
+  for (const Arrangement& a : out.arrangements) {
+    EXPECT_TRUE(sim.collisionFree(a));
+    EXPECT_TRUE(sim.stable(a));
+  }
+  JointVector q = Eigen::Map<const Eigen::VectorXd>(swap.robot().start.data(), 7);
+  for (std::size_t k = 0; k < out.steps.size(); ++k) {
+    const PlanStep& step = out.steps[k];
+    for (std::size_t o = 0; o < swap.objects().size(); ++o) {
+      const bool moved = !approxEqual(out.arrangements[k][o], out.arrangements[k + 1][o], 1e-9);
+      EXPECT_EQ(moved, static_cast<int>(o) == step.object) << "step " << k << " object " << o;
+    }
+    ASSERT_FALSE(step.transit.empty());
+    ASSERT_FALSE(step.transfer.empty());
+    EXPECT_TRUE(step.transit.front().isApprox(q, 1e-9)) << "step " << k;
+    EXPECT_TRUE(step.transfer.front().isApprox(step.transit.back(), 1e-9)) << "step " << k;
+    q = step.transfer.back();
+  }
+}
+
+}  // namespace
+}  // namespace sast
