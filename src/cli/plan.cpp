@@ -14,6 +14,7 @@
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
 #include "sast/planner/sast.h"
+#include "sast/planner/simplify.h"
 
 namespace sast::cli {
 
@@ -73,6 +74,12 @@ int runPlan(const PlanOptions& opts) {
     ProgressLine progress;
     result = planner.solve(&interrupted, [&](const SastProgress& p) { progress.update(p); });
   }
+  if (result.status == SastStatus::Solved && !opts.no_simplify) {
+    SimplifyParams simplify;
+    simplify.motion = params.motion;
+    result.plan =
+        PlanSimplifier(problem, simplify).simplify(result.plan, params.seed, nullptr, &interrupted);
+  }
   std::signal(SIGINT, previous);
 
   std::cerr << "profile: " << profileSummary(result.profile) << "\n";
@@ -85,7 +92,8 @@ int runPlan(const PlanOptions& opts) {
       if (!opts.output.empty()) savePlan(result.plan, problem, opts.output);
       if (!opts.html.empty()) saveHtmlView(problem, &result.plan, opts.html);
       std::cout << fmt::format(
-          "solved {} in {:.1f} s: {} steps, {}{}\n", problem.name(), stats.solve_time, stats.length,
+          "solved {} in {:.1f} s: {} steps ({} before simplification, {:.1f} s), {}{}\n",
+          problem.name(), stats.solve_time, stats.length, stats.raw_length, stats.simplify_time,
           counts, opts.no_motion_checks ? "; motions planned afterwards: feasible" : "");
       return kOk;
     case SastStatus::InvalidStart:
@@ -129,8 +137,8 @@ void addPlan(CLI::App& app, int& status) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("--no-simplify", opts->no_simplify,
-                "do not simplify the plan (simplification is not implemented yet, so this is "
-                "the only behaviour)");
+                "keep the plan as the search found it (default: remove redundant moves, the "
+                "paper's solution simplification)");
   cmd->add_flag("--no-motion-checks", opts->no_motion_checks,
                 "the paper's ablation: search without planning TRANSIT/TRANSFER, plan the "
                 "motions of the found plan afterwards and report whether they are feasible");
