@@ -12,6 +12,16 @@ function(sast_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Benchmark logs are checked with OMPL's own parser (Debian package ompl-demos) and sqlite3,
+# through tests/support/bench_db.h.
+find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics REQUIRED)
+find_program(SQLITE3 sqlite3 REQUIRED)
+function(sast_uses_bench_db name)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    OMPL_BENCHMARK_STATISTICS="${OMPL_BENCHMARK_STATISTICS}" SQLITE3="${SQLITE3}")
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(problems)
@@ -22,3 +32,4 @@ add_subdirectory(cli)
 add_subdirectory(validate)
 add_subdirectory(motion)
 add_subdirectory(planner)
+add_subdirectory(bench)

@@ -17,12 +17,20 @@ enum Status : int {
 
 /// `sast check PROBLEM`: are start and goal collision-free and stable?
 void addCheck(CLI::App& app, int& status);
+/// Empty when `text` is a valid seed, else why not: a CLI11 validator for --seed options. CLI11
+/// alone would wrap "-1" around to 2^64 - 1 and saturate overflowing values, so seeds are
+/// checked as plain digits.
+std::string seedError(const std::string& text);
+
 /// `sast generate FAMILY [--seed N] [-o FILE]`: writes a problem of the paper's Fig. 4.
 void addGenerate(CLI::App& app, int& status);
 /// `sast view PROBLEM [PLAN] -o FILE.html`: the HTML replay.
 void addView(CLI::App& app, int& status);
 /// `sast validate PROBLEM PLAN`: checks a plan independently of the planner.
 void addValidate(CLI::App& app, int& status);
+/// `sast bench FAMILY|PROBLEM... [--trials N] [--timeout S] [--seed N] [--log FILE]
+/// [--summary FILE]`: the paper's experiments.
+void addBench(CLI::App& app, int& status);
 /// `sast plan PROBLEM [-o PLAN] [--seed N] [--timeout S] [--threads T] [--no-simplify]
 /// [--no-motion-checks] [--html FILE]`: solves a problem with SAST.
 void addPlan(CLI::App& app, int& status);

@@ -17,8 +17,8 @@ struct GenerateOptions {
   std::string output;  ///< empty: stdout
 };
 
-/// Empty when `text` is a valid seed, else why not. CLI11 alone would wrap "-1" around to
-/// 2^64 - 1 and saturate overflowing values, so seeds are checked as plain digits here.
+}  // namespace
+
 std::string seedError(const std::string& text) {
   const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
   if (digits) {
@@ -28,8 +28,6 @@ std::string seedError(const std::string& text) {
   }
   return "'" + text + "' is not an integer in [0, 2^64 - 1]";
 }
-
-}  // namespace
 
 void addGenerate(CLI::App& app, int& status) {
   auto opts = std::make_shared<GenerateOptions>();

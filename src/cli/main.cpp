@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   addView(app, status);
   addValidate(app, status);
   addPlan(app, status);
+  addBench(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,15 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <random>
 
 #include "cli/commands.h"
+#include "cli/terminal.h"
 #include "sast/core/problem_io.h"
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
@@ -31,32 +29,6 @@ struct PlanOptions {
   bool no_motion_checks = false;
 };
 
-std::atomic<bool> interrupted{false};
-
-extern "C" void onInterrupt(int) { interrupted = true; }
-
-/// Tree sizes and elapsed time on one terminal line, redrawn in place at most 10 times a second.
-class ProgressLine {
- public:
-  ProgressLine() : enabled_(isatty(STDERR_FILENO) == 1) {}
-  ~ProgressLine() {
-    if (drawn_) std::cerr << "\r\033[K" << std::flush;
-  }
-  void update(const SastProgress& p) {
-    if (!enabled_ || p.elapsed < next_) return;
-    next_ = p.elapsed + 0.1;
-    drawn_ = true;
-    std::cerr << fmt::format("\r\033[K{:7.1f} s  start tree {}  goal tree {}", p.elapsed,
-                             p.start_tree, p.goal_tree)
-              << std::flush;
-  }
-
- private:
-  bool enabled_;
-  bool drawn_ = false;
-  double next_ = 0;
-};
-
 int runPlan(const PlanOptions& opts) {
   const Problem problem = loadProblem(opts.problem);
   SastParams params;
@@ -67,20 +39,23 @@ int runPlan(const PlanOptions& opts) {
   params.motion_checks = !opts.no_motion_checks;
 
   Sast planner(problem, params);
-  interrupted = false;
-  void (*previous)(int) = std::signal(SIGINT, onInterrupt);
   SastResult result;
   {
-    ProgressLine progress;
-    result = planner.solve(&interrupted, [&](const SastProgress& p) { progress.update(p); });
+    const InterruptFlag interrupt;
+    {
+      StatusLine progress;
+      result = planner.solve(interrupt.flag(), [&](const SastProgress& p) {
+        progress.draw(fmt::format("{:7.1f} s  start tree {}  goal tree {}", p.elapsed, p.start_tree,
+                                  p.goal_tree));
+      });
+    }
+    if (result.status == SastStatus::Solved && !opts.no_simplify) {
+      SimplifyParams simplify;
+      simplify.motion = params.motion;
+      result.plan = PlanSimplifier(problem, simplify)
+                        .simplify(result.plan, params.seed, nullptr, interrupt.flag());
+    }
   }
-  if (result.status == SastStatus::Solved && !opts.no_simplify) {
-    SimplifyParams simplify;
-    simplify.motion = params.motion;
-    result.plan =
-        PlanSimplifier(problem, simplify).simplify(result.plan, params.seed, nullptr, &interrupted);
-  }
-  std::signal(SIGINT, previous);
 
   std::cerr << "profile: " << profileSummary(result.profile) << "\n";
   const PlanStats& stats = result.plan.stats;

@@ -3,36 +3,22 @@
 // summary's numbers on known inputs.
 #include <gtest/gtest.h>
 #include <ompl/util/Time.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "sast/core/problem_io.h"
 #include "sast/io/bench_log.h"
+#include "support/bench_db.h"
+#include "support/run_sast.h"
 
 namespace sast {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// Runs a shell command; its stdout, or "" and a test failure when it exits with non-zero status.
-std::string run(const std::string& command) {
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) {
-    ADD_FAILURE() << "cannot run " << command;
-    return out;
-  }
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-  const int status = pclose(pipe);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << out;
-  return out;
-}
+using test::query;
 
 BenchRun makeRun(const std::string& problem, std::uint64_t seed, bool solved, double time,
                  int raw_length, int length, int nodes) {
@@ -84,31 +70,15 @@ BenchExperiment sampleExperiment() {
   return e;
 }
 
-class BenchLog : public ::testing::Test {
+class BenchLog : public test::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("sast-bench-log-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   /// Writes the log, parses it with ompl_benchmark_statistics into a database; its path.
   fs::path parse(const BenchExperiment& e) const {
     const fs::path log = dir_ / "bench.log", db = dir_ / "bench.db";
     writeFileAtomically(log.string(), benchLogText(e));
-    run("'" OMPL_BENCHMARK_STATISTICS "' '" + log.string() + "' -d '" + db.string() + "' 2>&1");
+    test::parseBenchLog(log, db);
     return db;
   }
-
-  /// Rows of an SQL query, one line each, columns separated by '|'.
-  static std::string query(const fs::path& db, const std::string& sql) {
-    return run("'" SQLITE3 "' -separator '|' '" + db.string() + "' \"" + sql + "\"");
-  }
-
-  fs::path dir_;
 };
 
 TEST_F(BenchLog, OmplBenchmarkStatisticsParsesEveryRun) {

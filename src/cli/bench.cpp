@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `sast bench FAMILY|PROBLEM...`: the paper's experiments, written as OMPL's benchmark log and
+// a Markdown summary (Tables I-III).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/terminal.h"
+#include "sast/bench/benchmark.h"
+#include "sast/core/error.h"
+#include "sast/core/problem_io.h"
+
+namespace sast::cli {
+
+namespace {
+
+struct BenchOptions {
+  std::vector<std::string> inputs;
+  BenchParams params;
+  bool no_motion_checks = false;
+  bool no_simplify = false;
+  std::string log;      ///< empty: none
+  std::string summary;  ///< empty: stdout
+};
+
+/// Fails before hours of benchmarking when an output file could not be written at the end.
+void checkWritable(const std::string& path, const std::string& option) {
+  if (path.empty()) return;
+  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
+  if (!std::filesystem::is_directory(dir)) {
+    throw InputError(path + ": " + option + ": directory " + dir.string() + " does not exist");
+  }
+}
+
+int runBench(BenchOptions opts) {
+  opts.params.motion_checks = !opts.no_motion_checks;
+  opts.params.simplify = !opts.no_simplify;
+  checkWritable(opts.log, "--log");
+  checkWritable(opts.summary, "--summary");
+  Benchmark bench(opts.inputs, opts.params);
+
+  BenchExperiment experiment;
+  bool interrupted = false;
+  {
+    const InterruptFlag interrupt;
+    StatusLine bar;
+    int done = -1;
+    experiment = bench.run(interrupt.flag(), [&](const BenchProgress& p) {
+      constexpr int kWidth = 30;
+      const int filled = p.total > 0 ? kWidth * p.done / p.total : 0;
+      bar.draw(
+          fmt::format("[{}{}] {}/{} runs  {}  {:.0f} s", std::string(filled, '#'),
+                      std::string(kWidth - filled, '.'), p.done, p.total, p.current, p.elapsed),
+          p.done != done);
+      done = p.done;
+    });
+    interrupted = interrupt.raised();
+  }
+
+  std::size_t runs = 0;
+  for (const BenchPlanner& p : experiment.planners) runs += p.runs.size();
+  std::cerr << fmt::format("{}{} runs in {:.0f} s\n", interrupted ? "interrupted: " : "", runs,
+                           experiment.total_time);
+  if (!opts.log.empty()) {
+    writeFileAtomically(opts.log, benchLogText(experiment));
+    std::cerr << "wrote " << opts.log << "\n";
+  }
+  const std::string summary = benchSummaryMarkdown(experiment);
+  if (opts.summary.empty()) {
+    std::cout << summary;
+  } else {
+    writeFileAtomically(opts.summary, summary);
+    std::cerr << "wrote " << opts.summary << "\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void addBench(CLI::App& app, int& status) {
+  auto opts = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench",
+      "Run SAST repeatedly on the paper's problem families or on problem files (the paper's "
+      "experiments); write OMPL's benchmark log and a summary with the paper's Tables I-III");
+  cmd->add_option("inputs", opts->inputs,
+                  "families (reverse, transform, rotate: a freshly generated problem per trial) "
+                  "and problem files (YAML: run as they are)")
+      ->required();
+  cmd->add_option("--trials", opts->params.trials, "runs per family or problem file")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--timeout", opts->params.timeout, "search time limit per run (s)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", opts->params.seed,
+                  "trial t (from 0) uses seed + t for the generated problem and the planner")
+      ->capture_default_str()
+      ->check(CLI::Validator(seedError, "UINT"));
+  cmd->add_option("--threads", opts->params.threads, "threads sampling stable arrangements")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-motion-checks", opts->no_motion_checks,
+                "only the paper's ablation: search without TRANSIT/TRANSFER, plan the motions "
+                "afterwards (Table III)");
+  cmd->add_flag("--ablation", opts->params.ablation,
+                "also the ablation on the same problems, for Table III");
+  cmd->add_flag("--no-simplify", opts->no_simplify, "do not simplify solved plans (no Table II)");
+  cmd->add_option("--log", opts->log,
+                  "OMPL benchmark log to write (for ompl_benchmark_statistics / Planner Arena)");
+  cmd->add_option("--summary", opts->summary, "Markdown summary to write (default: stdout)");
+  cmd->callback([opts, &status] { status = runBench(*opts); });
+}
+
+}  // namespace sast::cli

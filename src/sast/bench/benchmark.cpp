@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sast/bench/benchmark.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "sast/core/error.h"
+#include "sast/core/problem_io.h"
+#include "sast/planner/sast.h"
+#include "sast/planner/simplify.h"
+#include "sast/problems/generators.h"
+
+namespace sast {
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// SAST's outcome in OMPL's terms, for the log's "status ENUM".
+ompl::base::PlannerStatus::StatusType omplStatus(SastStatus status) {
+  using S = ompl::base::PlannerStatus;
+  switch (status) {
+    case SastStatus::Solved:
+      return S::EXACT_SOLUTION;
+    case SastStatus::Timeout:
+      return S::TIMEOUT;
+    case SastStatus::InvalidStart:
+      return S::INVALID_START;
+    case SastStatus::InvalidGoal:
+      return S::INVALID_GOAL;
+    case SastStatus::Interrupted:
+      return S::ABORT;
+    case SastStatus::MotionsInfeasible:  // an arrangement plan without motions
+      return S::APPROXIMATE_SOLUTION;
+  }
+  return S::UNKNOWN;
+}
+
+/// The search's profile, by activity (seconds).
+std::vector<std::pair<std::string, double>> profileTimes(const SastProfile& p) {
+  return {{"sample wait", p.sample_wait}, {"nearest", p.nearest}, {"collision", p.collision},
+          {"stability", p.stability},     {"grasps", p.grasps},   {"motion", p.motion}};
+}
+
+std::string boolean(bool value) { return value ? "1" : "0"; }
+
+}  // namespace
+
+Benchmark::Benchmark(const std::vector<std::string>& inputs, BenchParams params)
+    : params_(std::move(params)) {
+  if (inputs.empty()) throw InputError("bench: no family or problem file given");
+  if (params_.trials < 1) throw InputError("bench: --trials: must be at least 1");
+  if (!(params_.timeout > 0)) throw InputError("bench: --timeout: must be positive");
+  if (params_.threads < 1) throw InputError("bench: --threads: must be at least 1");
+  const std::vector<std::string>& families = problemFamilies();
+  for (const std::string& in : inputs) {
+    Input input;
+    if (std::find(families.begin(), families.end(), in) != families.end()) {
+      input.column = in;
+    } else {
+      input.loaded = std::make_shared<const Problem>(loadProblem(in));
+      input.column = input.loaded->name();
+    }
+    for (const Input& other : inputs_) {
+      if (other.column == input.column) throw InputError(in + ": given twice");
+    }
+    inputs_.push_back(std::move(input));
+  }
+}
+
+BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn progress) {
+  const double started = now();
+  BenchExperiment e;
+  e.version = std::string("sast version ") + SAST_VERSION;
+  e.machine = thisMachine();
+  e.start = std::chrono::system_clock::now();
+  e.seed = params_.seed;
+  e.timeout = params_.timeout;
+  e.trials = params_.trials;
+  e.threads = params_.threads;
+  e.parameters = {{"threads INTEGER", std::to_string(params_.threads)},
+                  {"simplify BOOLEAN", boolean(params_.simplify)},
+                  {"first seed INTEGER", std::to_string(params_.seed)}};
+
+  std::vector<bool> variants;  // motion checks
+  if (params_.motion_checks) variants.push_back(true);
+  if (!params_.motion_checks || params_.ablation) variants.push_back(false);
+  const SastParams defaults;
+  std::string name;
+  for (const Input& in : inputs_) {
+    name += (name.empty() ? "" : "+") + in.column;
+    for (const bool checks : variants) {
+      BenchPlanner p;
+      p.name = "SAST " + in.column + (checks ? "" : " w/o motion checks");
+      p.column = in.column;
+      p.motion_checks = checks;
+      p.settings = {{"motion_checks", boolean(checks)},
+                    {"move_attempts", std::to_string(defaults.move_attempts)},
+                    {"transit_timeout", fmt::format("{}", defaults.motion.transit_timeout)},
+                    {"transfer_timeout", fmt::format("{}", defaults.motion.transfer_timeout)},
+                    {"threads", std::to_string(params_.threads)},
+                    {"simplify", boolean(params_.simplify)}};
+      e.planners.push_back(std::move(p));
+    }
+  }
+  std::replace(name.begin(), name.end(), ' ', '_');  // the log's experiment name is one word
+  e.name = name;
+  e.setup = fmt::format(
+      "sast bench {}: {} trial(s) per input (trial t: problem and planner seed {} + t), "
+      "timeout {} s, {} sampler thread(s), {}{}\n",
+      name, params_.trials, params_.seed, params_.timeout, params_.threads,
+      params_.simplify ? "simplified plans" : "plans not simplified",
+      variants.size() == 2 ? ", with and without motion checks"
+                           : (variants[0] ? ", with motion checks" : ", without motion checks"));
+
+  // OMPL's process-wide generator takes one seed, before any motion planner exists.
+  seedMotionPlanning(params_.seed);
+  BenchProgress status;
+  status.total = params_.trials * static_cast<int>(e.planners.size());
+  auto stopped = [interrupt] { return interrupt != nullptr && interrupt->load(); };
+  for (int t = 0; t < params_.trials && !stopped(); ++t) {
+    const std::uint64_t seed = params_.seed + static_cast<std::uint64_t>(t);
+    std::size_t planner = 0;
+    for (const Input& in : inputs_) {
+      if (stopped()) break;
+      const Problem problem = in.loaded ? *in.loaded : generate(in.column, seed);
+      for (const bool checks : variants) {
+        BenchPlanner& p = e.planners[planner++];
+        if (stopped()) break;
+        status.current = fmt::format("{}, seed {}", p.name, seed);
+        status.elapsed = 0;
+        if (progress) progress(status);
+
+        SastParams params;
+        params.time_limit = params_.timeout;
+        params.sampler.threads = params_.threads;
+        params.seed = seed;
+        params.motion_checks = checks;
+        Sast sast(problem, params);
+        SastResult result = sast.solve(interrupt, [&](const SastProgress& s) {
+          status.elapsed = s.elapsed;
+          if (progress) progress(status);
+        });
+        if (result.status == SastStatus::Solved && params_.simplify) {
+          SimplifyParams simplify;
+          simplify.motion = params.motion;
+          result.plan =
+              PlanSimplifier(problem, simplify).simplify(result.plan, seed, nullptr, interrupt);
+        }
+        if (stopped()) break;  // an interrupted run is not recorded
+        BenchRun r;
+        r.problem = problem.name();
+        r.seed = seed;
+        r.status = omplStatus(result.status);
+        r.solved = result.status == SastStatus::Solved ||
+                   (!checks && result.status == SastStatus::MotionsInfeasible);
+        r.feasible = result.status == SastStatus::Solved;
+        r.stats = result.plan.stats;
+        r.profile = profileTimes(result.profile);
+        p.runs.push_back(std::move(r));
+        ++status.done;
+        if (progress) progress(status);
+      }
+    }
+  }
+  e.total_time = now() - started;
+  return e;
+}
+
+}  // namespace sast

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The paper's experiments: SAST run repeatedly on generated problems of its families or on
+// problem files, with and without motion checks, recorded as a BenchExperiment (io/bench_log.h).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sast/core/problem.h"
+#include "sast/io/bench_log.h"
+#include "sast/planner/sampler.h"
+
+namespace sast {
+
+/// Parameters of `sast bench` (one field per flag).
+struct BenchParams {
+  int trials = 50;         ///< --trials: runs per family or problem file (the paper: 50)
+  double timeout = 300;    ///< --timeout: s of search per run (the paper: 300)
+  std::uint64_t seed = 1;  ///< --seed: trial t (0-based) uses problem and planner seed `seed + t`
+  int threads = SamplerParams{}.threads;  ///< --threads: sampler threads of each run
+  bool motion_checks = true;              ///< false (--no-motion-checks): only the ablation variant
+  /// --ablation: also the ablation variant on the same problems (with motion_checks; without,
+  /// the ablation is all that runs anyway).
+  bool ablation = false;
+  bool simplify = true;  ///< false (--no-simplify): leave solved plans as found
+};
+
+/// Where a benchmark is.
+struct BenchProgress {
+  int done = 0;         ///< runs finished
+  int total = 0;        ///< runs in all
+  std::string current;  ///< the run going on: planner and problem
+  double elapsed = 0;   ///< s into the current run
+};
+
+/// The benchmark's inputs, checked before anything runs: each a family name of
+/// problemFamilies() or a problem file (loaded; InputError when it is unreadable or malformed).
+/// Throws InputError for bad parameters (trials or threads < 1, timeout <= 0).
+class Benchmark {
+ public:
+  Benchmark(const std::vector<std::string>& inputs, BenchParams params);
+
+  /// Called when a run starts or ends, and while it searches.
+  using ProgressFn = std::function<void(const BenchProgress&)>;
+
+  /// Runs every trial of every input with each variant (trial by trial, so that an early stop
+  /// leaves as many runs of each); `*interrupt` becoming true stops it, keeping the runs done.
+  BenchExperiment run(const std::atomic<bool>* interrupt = nullptr, ProgressFn progress = {});
+
+ private:
+  struct Input {
+    std::string column;                     ///< family or problem name
+    std::shared_ptr<const Problem> loaded;  ///< the problem file's; null for a family
+  };
+  std::vector<Input> inputs_;
+  BenchParams params_;
+};
+
+}  // namespace sast
