@@ -2,11 +2,10 @@
 // SAST end to end on small real problems with the Panda: real DART, real OMPL, fixed seeds.
 #include <gtest/gtest.h>
 
-#include <iostream>
-
 #include "sast/core/problem_io.h"
 #include "sast/planner/sast.h"
 #include "sast/validate/validator.h"
+#include "support/plan_checks.h"
 
 namespace sast {
 namespace {
@@ -25,20 +24,6 @@ void expectValidPlan(const Problem& problem, const Plan& plan) {
   ASSERT_TRUE(plan.solved);
   EXPECT_EQ(plan.stats.length, static_cast<int>(plan.steps.size()));
   const ValidationResult check = validatePlan(problem, plan);
-  EXPECT_TRUE(check.valid) << check.message;
-}
-
-/// expectValidPlan() except the validator's execution replay, which is reported, not asserted:
-/// on the 3-stack reversal an object not held moves 10.2-10.3 mm in the replay against its 10 mm
-/// tolerance, although every arrangement passes Stable() (5 mm) and every path the static checks
-/// (an open question between the motion and validate modules, see docs/planner.md).
-void expectValidPlanButExecution(const Problem& problem, const Plan& plan) {
-  ASSERT_TRUE(plan.solved);
-  const ValidationResult check = validatePlan(problem, plan);
-  if (check.check == Check::Execution) {
-    std::cerr << "validator replay: " << check.message << "\n";
-    return;
-  }
   EXPECT_TRUE(check.valid) << check.message;
 }
 
@@ -61,7 +46,7 @@ TEST(Sast, ReversesAStackOfThree) {
   const SastResult result = planner.solve();
   ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
   EXPECT_GE(result.plan.steps.size(), 6u);  // the fewest moves that reverse three cubes
-  expectValidPlanButExecution(problem, result.plan);
+  test::expectValidPlanButExecution(problem, result.plan);
 }
 
 TEST(Sast, WithoutMotionChecksPlansTheMotionsAfterwards) {
