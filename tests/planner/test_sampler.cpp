@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "sast/core/problem_io.h"
 #include "sast/planner/sampler.h"
+#include "sast/problems/generators.h"
 
 namespace sast {
 namespace {
@@ -65,6 +68,29 @@ TEST(ArrangementSampler, NextReturnsNothingOnceTerminated) {
   const Problem problem = loadProblem(kData + "swap2.yaml");
   ArrangementSampler sampler(problem, SamplerParams{}, 1);
   EXPECT_FALSE(sampler.next(ompl::base::plannerAlwaysTerminatingCondition()).has_value());
+}
+
+TEST(SampleArrangement, StopsAsSoonAsAsked) {
+  const Problem problem = loadProblem(kData + "reverse3.yaml");
+  Simulator sim(problem);
+  std::mt19937_64 rng(5);
+  int calls = 0;
+  const auto stop = [&] { return ++calls > 10; };  // within the settle's first steps
+  EXPECT_FALSE(sampleArrangement(sim, rng, SamplerParams{}, stop).has_value());
+  EXPECT_EQ(calls, 11);
+}
+
+// On rotate-seed1 the second thread's first sample takes minutes to settle on the bumps; the
+// destructor must not wait for it. A behavioural bound with a generous margin, not a timing.
+TEST(ArrangementSampler, StopsThreadsInsideALongSettle) {
+  const Problem problem = generate("rotate", 1);
+  SamplerParams params;
+  params.threads = 2;
+  auto sampler = std::make_unique<ArrangementSampler>(problem, params, 1);
+  sampler->next(ompl::base::timedPlannerTerminationCondition(0.5));
+  const auto begin = std::chrono::steady_clock::now();
+  sampler.reset();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(), 2.0);
 }
 
 }  // namespace

@@ -111,6 +111,19 @@ TEST(Sast, TimeoutReturnsNoPlan) {
   EXPECT_GE(result.plan.stats.solve_time, 3.0);
 }
 
+// The search ends within a small margin of its time limit (docs/planner.md: one Stable() pair
+// and one motion query). A behavioural bound with a generous margin, not a timing.
+TEST(Sast, ATimeoutEndsWithinAMarginOfTheLimit) {
+  const Problem problem = unreachableGoal();
+  SastParams params = testParams(1, 2.0);
+  params.sampler.threads = 2;
+  Sast planner(problem, params);
+  const SastResult result = planner.solve();
+  EXPECT_EQ(result.status, SastStatus::Timeout) << result.reason;
+  EXPECT_GE(result.plan.stats.solve_time, 2.0);
+  EXPECT_LT(result.plan.stats.solve_time, 2.0 + 3.0);
+}
+
 TEST(Sast, InterruptStopsTheSearch) {
   const Problem problem = unreachableGoal();
   Sast planner(problem, testParams(2, 300));

@@ -26,20 +26,21 @@ Pose uniformPose(const Workspace& workspace, std::mt19937_64& rng) {
 }
 
 std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rng,
-                                             const SamplerParams& params) {
+                                             const SamplerParams& params,
+                                             const std::function<bool()>& stop) {
   const Problem& problem = sim.problem();
   Arrangement a(problem.objects().size());
   for (Pose& pose : a) pose = uniformPose(problem.workspace(), rng);
   CollisionReport report;
   int redraws = 0;
   while (!sim.collisionFree(a, &report)) {
-    if (++redraws > params.pose_attempts) return std::nullopt;
+    if (++redraws > params.pose_attempts || (stop && stop())) return std::nullopt;
     const int ia = problem.objectIndex(report.a), ib = problem.objectIndex(report.b);
     int redraw = ia >= 0 ? ia : ib;
     if (ia >= 0 && ib >= 0 && std::bernoulli_distribution(0.5)(rng)) redraw = ib;
     a[redraw] = uniformPose(problem.workspace(), rng);
   }
-  return sim.settle(a, params.settle_time);
+  return sim.settle(a, params.settle_time, stop);
 }
 
 ArrangementSampler::ArrangementSampler(const Problem& problem, SamplerParams params,
@@ -62,12 +63,9 @@ ArrangementSampler::~ArrangementSampler() {
 void ArrangementSampler::run(int index, std::uint64_t seed) {
   std::mt19937_64 rng = makeRng(seed, 1 + static_cast<std::uint64_t>(index));
   Simulator sim(problem_);
-  for (;;) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (stop_) return;
-    }
-    std::optional<Arrangement> sample = sampleArrangement(sim, rng, params_);
+  const std::function<bool()> stop = [this] { return stop_.load(); };
+  while (!stop_) {
+    std::optional<Arrangement> sample = sampleArrangement(sim, rng, params_, stop);
     std::unique_lock<std::mutex> lock(mutex_);
     ++rounds_;
     if (!sample) continue;

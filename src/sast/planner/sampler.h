@@ -6,9 +6,11 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -39,9 +41,11 @@ Pose uniformPose(const Workspace& workspace, std::mt19937_64& rng);
 /// One round of SampleArrangement with the caller's simulator: draws uniform poses, redraws an
 /// object of each intersecting pair (objects vs objects and obstacles) until none intersect,
 /// and settles the result. nullopt when the poses could not be separated within
-/// params.pose_attempts redraws or the objects did not come to rest (or fell off).
+/// params.pose_attempts redraws or the objects did not come to rest (or fell off), and as soon
+/// as `stop` (if given; checked at every redraw and simulation step) returns true.
 std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rng,
-                                             const SamplerParams& params);
+                                             const SamplerParams& params,
+                                             const std::function<bool()>& stop = {});
 
 /// A pool of params.threads threads, each producing settled arrangements with its own Simulator
 /// and random generator (makeRng(seed, 1 + thread index)) into a queue. With one
@@ -49,7 +53,8 @@ std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rn
 class ArrangementSampler {
  public:
   ArrangementSampler(const Problem& problem, SamplerParams params, std::uint64_t seed);
-  /// Stops and joins the threads.
+  /// Stops and joins the threads: a thread inside sampleArrangement() gives up within one
+  /// simulation step (or pose redraw).
   ~ArrangementSampler();
   ArrangementSampler(const ArrangementSampler&) = delete;
   ArrangementSampler& operator=(const ArrangementSampler&) = delete;
@@ -71,7 +76,7 @@ class ArrangementSampler {
   std::deque<Arrangement> queue_;
   std::size_t capacity_ = 0;  ///< queue length at which producers wait
   std::size_t rounds_ = 0;
-  bool stop_ = false;
+  std::atomic<bool> stop_{false};  ///< set under mutex_, read without it by sampleArrangement()
   std::vector<std::thread> threads_;
 };
 

@@ -158,6 +158,7 @@ Sast::ExtendResult Sast::extend(ArrangementTree& tree, int from, const Arrangeme
         ++profile_.no_grasp;
         continue;
       }
+      if (*ptc_) break;
       if (!stable) {
         if (!stableMove(tree, cur, o, next)) {
           ++profile_.unstable;
@@ -168,6 +169,7 @@ Sast::ExtendResult Sast::extend(ArrangementTree& tree, int from, const Arrangeme
       TreeEdge e{o, confs->grasp, confs->pick, confs->place, {}, {}};
       if (params_.motion_checks &&
           !planEdgeMotions(tree[cur].arrangement, next, q_prev, q_next, e, link)) {
+        if (*ptc_) break;
         ++profile_.no_motion;
         continue;
       }
@@ -189,20 +191,24 @@ Sast::ExtendResult Sast::extend(ArrangementTree& tree, int from, const Arrangeme
 }
 
 // Alg. 3 lines 10-11 and 14-15: TRANSIT(α_cur, q'_prev, q) and TRANSFER(α_cur, o, q, q',
-// α_next) into `e`; when connecting, TRANSIT(α_next, q', q'_next) into `link`.
+// α_next) into `e`; when connecting, TRANSIT(α_next, q', q'_next) into `link`. false also when
+// the termination condition holds before a query: none is started after the deadline.
 bool Sast::planEdgeMotions(const Arrangement& cur, const Arrangement& next,
                            const std::optional<JointVector>& q_prev,
                            const std::optional<JointVector>& q_next, TreeEdge& e, JointPath& link) {
   Stopwatch watch(profile_.motion);
   if (q_prev) {
+    if (*ptc_) return false;
     std::optional<JointPath> transit = motion_.transit(cur, *q_prev, e.pick);
     if (!transit) return false;
     e.transit = std::move(*transit);
   }
+  if (*ptc_) return false;
   std::optional<JointPath> transfer = motion_.transfer(cur, e.object, e.grasp, e.pick, e.place);
   if (!transfer) return false;
   e.transfer = std::move(*transfer);
   if (q_next) {
+    if (*ptc_) return false;
     std::optional<JointPath> joined = motion_.transit(next, e.place, *q_next);
     if (!joined) return false;
     link = std::move(*joined);
@@ -335,7 +341,8 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
 
   ptc_ = std::make_unique<ompl::base::PlannerTerminationCondition>(
       ompl::base::plannerOrTerminationCondition(
-          ompl::base::timedPlannerTerminationCondition(params_.time_limit),
+          // The limit counts from the start of solve(), the start and goal checks included.
+          ompl::base::timedPlannerTerminationCondition(params_.time_limit - (now() - started_)),
           ompl::base::PlannerTerminationCondition(
               [interrupt] { return interrupt != nullptr && interrupt->load(); })));
   start_tree_ = std::make_unique<ArrangementTree>(problem_.start(), q_start);     // T_a

@@ -298,7 +298,8 @@ bool Simulator::runStability(const Arrangement& a, int removed, StabilityReport*
   return ok;
 }
 
-std::optional<Arrangement> Simulator::settle(const Arrangement& a, double max_time) {
+std::optional<Arrangement> Simulator::settle(const Arrangement& a, double max_time,
+                                             const std::function<bool()>& stop) {
   checkSize(a, problem_);
   World& w = *world_;
   w.place(a, -1);
@@ -308,6 +309,7 @@ std::optional<Arrangement> Simulator::settle(const Arrangement& a, double max_ti
   const Workspace& ws = problem_.workspace();
   Arrangement last = a;
   for (long k = 1; k <= steps; ++k) {
+    if (stop && stop()) return std::nullopt;
     w.world->step();
     for (std::size_t i = 0; i < a.size(); ++i) {
       const Eigen::Vector3d c = w.pose(i).translation();

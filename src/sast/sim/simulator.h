@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -87,8 +88,10 @@ class Simulator {
   /// Simulates `a` from rest until no object moves more than options().rest_epsilon within
   /// options().rest_interval; returns the resting arrangement, or nullopt when that takes
   /// longer than `max_time` (s) or an object's centre leaves the workspace's x-y bounds or
-  /// drops below its lowest z (falls off the table). Used by SampleArrangement.
-  std::optional<Arrangement> settle(const Arrangement& a, double max_time = 3.0);
+  /// drops below its lowest z (falls off the table), or as soon as `stop` (if given, called
+  /// before every time step) returns true. Used by SampleArrangement.
+  std::optional<Arrangement> settle(const Arrangement& a, double max_time = 3.0,
+                                    const std::function<bool()>& stop = {});
 
   /// Number of stable() and stableWithout() calls so far.
   std::size_t stabilityChecks() const { return stability_checks_; }
