@@ -50,7 +50,7 @@ TEST_P(EveryFamily, RoundTripsThroughYaml) {
       EXPECT_TRUE(a.shape.size == b.shape.size) << a.name;
       EXPECT_EQ(a.shape.radius, b.shape.radius) << a.name;
       EXPECT_EQ(a.shape.length, b.shape.length) << a.name;
-      EXPECT_TRUE(approxEqual(a.pose, b.pose, 0.0)) << a.name;
+      EXPECT_TRUE(approxEqual(a.pose, b.pose, 1e-15)) << a.name;  // yawed posts: quaternions
     }
   }
 }
@@ -217,20 +217,28 @@ TEST(Generators, RotateTurnsADiagonalPyramidAmongBumps) {
     for (std::size_t i = 1; i < p.obstacles().size(); ++i) {
       const Obstacle& bump = p.obstacles()[i];
       EXPECT_EQ(bump.name, "bump" + std::to_string(i - 1));
-      ASSERT_NE(bump.shape.type, Shape::Type::Box);
-      spheres += bump.shape.type == Shape::Type::Sphere;
+      ASSERT_NE(bump.shape.type, Shape::Type::Cylinder) << "the simulator's detector lacks them";
+      const bool sphere = bump.shape.type == Shape::Type::Sphere;
+      spheres += sphere;
+      // Posts: square, upright, standing on the table.
+      if (!sphere) {
+        EXPECT_DOUBLE_EQ(bump.shape.size.x(), bump.shape.size.y()) << bump.name << " of " << what;
+        EXPECT_NEAR((bump.pose.linear() * Eigen::Vector3d::UnitZ()).z(), 1.0, 1e-12);
+      }
+      // The radius of the bump's footprint (a post's circumscribed circle).
+      const double radius = sphere ? bump.shape.radius : bump.shape.size.x() / std::sqrt(2.0);
       // No bump under a cube: its centre is farther than its radius from every cube's square.
       for (const Arrangement* a : {&p.start(), &p.goal()}) {
         for (const Pose& cube : *a) {
           const Eigen::Vector3d local = cube.inverse() * bump.pose.translation();
           const Eigen::Vector2d outside =
               (local.head<2>().cwiseAbs().array() - kCube / 2).cwiseMax(0.0).matrix();
-          EXPECT_GT(outside.norm(), bump.shape.radius) << bump.name << " of " << what;
+          EXPECT_GT(outside.norm(), radius) << bump.name << " of " << what;
         }
       }
     }
     EXPECT_GT(spheres, 0) << what;
-    EXPECT_LT(spheres, static_cast<int>(p.obstacles().size()) - 1) << what << ": no cylinders";
+    EXPECT_LT(spheres, static_cast<int>(p.obstacles().size()) - 1) << what << ": no posts";
   }
 }
 

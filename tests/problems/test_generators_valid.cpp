@@ -15,8 +15,10 @@ namespace {
 
 constexpr int kSeeds = 20;
 /// Stable() allows physics().displacement_tolerance (5 mm); generated structures must stay far
-/// below it so that a small change of the simulator does not turn them invalid.
-constexpr double kMaxDisplacement = 0.001;
+/// below it so that a small change of the simulator does not turn them invalid. Measured: under
+/// 0.1 mm for stacks and tile pyramids; 0.9-1.15 mm for rotate's top cube, which DART's box-box
+/// contacts let settle once on its two half-overlapping supports (docs/problems.md).
+constexpr double kMaxDisplacement = 0.002;
 
 /// One line per invalid arrangement of seeds 1-20 of `family`. Each check steps 1 s of physics,
 /// so the seeds are spread over (at most two) threads, each with its own Simulator.

@@ -185,17 +185,22 @@ void addTiles(Problem::Data& d, PortableRng& rng) {
   }
 }
 
-/// Random bumps: half-buried spheres and upright cylinders, clear of the cubes and each other.
+/// Random bumps: half-buried spheres and upright square posts, clear of the cubes and each other.
+/// Posts rather than cylinders: DART's own collision detector handles boxes and spheres, and with
+/// a cylinder in the world the simulator falls back to FCL, whose contacts with cylinders keep
+/// cubes rocking (SampleArrangement took over 10 s a round, docs/problems.md).
 void addBumps(Problem::Data& d, PortableRng& rng) {
   const std::vector<Rect> keepOut = footprints({&d.start, &d.goal});
   const Rect area = obstacleArea(d);
-  std::vector<std::pair<Eigen::Vector2d, double>> placed;  // centre, radius
+  std::vector<std::pair<Eigen::Vector2d, double>> placed;  // centre, radius of the footprint
   const int count = rng.uniformInt(10, 16);
   for (int b = 0; b < count; ++b) {
     for (int attempt = 0; attempt < kPlacementAttempts; ++attempt) {
       const bool sphere = rng.coin();
-      const double radius = sphere ? rng.uniform(0.01, 0.02) : rng.uniform(0.008, 0.015);
-      const double height = sphere ? radius : rng.uniform(0.01, 0.03);
+      const double half = sphere ? rng.uniform(0.01, 0.02) : rng.uniform(0.008, 0.015);
+      const double height = sphere ? half : rng.uniform(0.01, 0.03);
+      const double yaw = sphere ? 0.0 : rng.uniform(0.0, M_PI / 2);
+      const double radius = sphere ? half : half * std::sqrt(2.0);  // circumscribes a post
       const Eigen::Vector2d c{rng.uniform(area.min.x() + radius, area.max.x() - radius),
                               rng.uniform(area.min.y() + radius, area.max.y() - radius)};
       bool clear = true;
@@ -205,10 +210,12 @@ void addBumps(Problem::Data& d, PortableRng& rng) {
       if (!clear) continue;
       placed.emplace_back(c, radius);
       const std::string name = "bump" + std::to_string(placed.size() - 1);
-      // A sphere's centre is on the table top (a hemisphere shows); a cylinder stands on it.
+      // A sphere's centre is on the table top (a hemisphere shows); a post stands on it.
+      const Eigen::Matrix3d rotation =
+          Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       d.obstacles.push_back(
-          {name, sphere ? Shape::sphere(radius) : Shape::cylinder(radius, height),
-           makePose({c.x(), c.y(), sphere ? 0.0 : height / 2}, Eigen::Matrix3d::Identity())});
+          {name, sphere ? Shape::sphere(half) : Shape::box({2 * half, 2 * half, height}),
+           makePose({c.x(), c.y(), sphere ? 0.0 : height / 2}, rotation)});
       break;
     }
   }

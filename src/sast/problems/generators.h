@@ -23,7 +23,7 @@ Problem generateReverse(std::uint64_t seed);
 Problem generateTransform(std::uint64_t seed);
 
 /// Rotate: a 3-2-1 pyramid along one diagonal of the xy plane into one along the crossing
-/// diagonal, sharing its centre, on a table covered with random bumps (spheres, cylinders).
+/// diagonal, sharing its centre, on a table covered with random bumps (half-buried spheres, square posts).
 Problem generateRotate(std::uint64_t seed);
 
 /// The problem of `family` (one of problemFamilies()) for `seed`, named "FAMILY-seedN". The same
