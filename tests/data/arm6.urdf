@@ -62,7 +62,7 @@
   </link>
   <joint name="finger_joint" type="prismatic">
     <parent link="tool0"/><child link="finger"/>
-    <origin xyz="0 0.02 0.04"/><axis xyz="0 1 0"/>
+    <origin xyz="0 0.025 0.04"/><axis xyz="0 1 0"/>
     <limit lower="0.01" upper="0.04" effort="10" velocity="0.1"/>
   </joint>
   <link name="finger">

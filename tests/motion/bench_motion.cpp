@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Time of one TRANSIT query on a 6-cube scene (docs/motion.md). Not run by ctest:
+// Time of TRANSIT and TRANSFER queries on a 6-cube scene (docs/motion.md). Not run by ctest:
 //   build/tests/motion/bench_motion --benchmark_repetitions=10
 #include <benchmark/benchmark.h>
 
@@ -55,6 +55,37 @@ void BM_TransitAroundStack(benchmark::State& state) {
   transit(state, topDown(0.5, -0.1, 0.06, M_PI / 2), topDown(0.5, 0.1, 0.06, M_PI / 2));
 }
 
+// A real pick and place of the free cube at (0.45, -0.2) to (0.65, -0.15) on the table: the
+// grasp configurations from sampleGraspConfs (fixed seed), then TRANSIT from the ready
+// configuration to the pick (`transfer` false) or TRANSFER from the pick to the place.
+void pickAndPlace(benchmark::State& state, bool transfer) {
+  const Problem problem = test::cubeProblem(sixCubes());
+  MotionPlanner planner(problem);
+  std::mt19937_64 rng(3);
+  const auto confs = planner.sampleGraspConfs(problem.start(), 3, cubeAt(0.65, -0.15), rng);
+  if (!confs) {
+    state.SkipWithError("no grasp configurations for the query");
+    return;
+  }
+  const JointVector start = test::startOf(problem);
+  const std::size_t checks = planner.scene().checks();
+  std::size_t failures = 0, waypoints = 0;
+  for (auto _ : state) {
+    const auto path =
+        transfer ? planner.transfer(problem.start(), 3, confs->grasp, confs->pick, confs->place)
+                 : planner.transit(problem.start(), start, confs->pick);
+    failures += !path;
+    waypoints += path ? path->size() : 0;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["checks"] = static_cast<double>(planner.scene().checks() - checks) / n;
+  state.counters["failures"] = static_cast<double>(failures) / n;
+  state.counters["waypoints"] = static_cast<double>(waypoints) / n;
+}
+
+void BM_TransitToPick(benchmark::State& state) { pickAndPlace(state, false); }
+void BM_TransferToPlace(benchmark::State& state) { pickAndPlace(state, true); }
+
 // Building a planner: the robot, the collision scene and its calibration, OMPL's setup.
 void BM_Construct(benchmark::State& state) {
   const Problem problem = test::cubeProblem(sixCubes());
@@ -64,6 +95,8 @@ void BM_Construct(benchmark::State& state) {
 BENCHMARK(BM_Construct)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TransitStraight)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TransitAroundStack)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TransitToPick)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TransferToPlace)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace sast

@@ -13,7 +13,13 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cmath>
+#include <dart/dynamics/BodyNode.hpp>
+#include <dart/dynamics/DegreeOfFreedom.hpp>
+#include <dart/dynamics/Joint.hpp>
+#include <dart/dynamics/Skeleton.hpp>
 #include <exception>
 #include <mutex>
 
@@ -24,6 +30,16 @@ namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+
+// m and rad: a TRANSIT endpoint whose grasp (TCP in an object's frame) agrees with one of
+// Robot::grasps within this is a grasp configuration (IK solutions agree within 1e-7).
+constexpr double kAtGrasp = 1e-5;
+// Local IK along straight segments: iterations, convergence (m and rad), damping (squared).
+constexpr int kLocalIkIterations = 20;
+constexpr double kLocalIkTolerance = 1e-7;
+constexpr double kLocalIkDamping = 1e-6;
+// Gain of the null-space motion towards the middle of the joint ranges, per iteration.
+constexpr double kLimitAvoidance = 0.1;
 
 void silenceOmpl() {
   static std::once_flag once;
@@ -43,6 +59,17 @@ int stepsBetween(const JointVector& a, const JointVector& b, double step) {
 std::nullopt_t fail(MotionFailure* why, MotionStatus status, std::string reason) {
   if (why) *why = {status, std::move(reason)};
   return std::nullopt;
+}
+
+JointPath reversed(JointPath path) {
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// `tail` appended to `head`, whose last waypoint is tail's first.
+JointPath joined(JointPath head, const JointPath& tail) {
+  head.insert(head.end(), tail.begin() + 1, tail.end());
+  return head;
 }
 
 std::string describe(const JointVector& q) {
@@ -71,6 +98,8 @@ const char* motionStatusName(MotionStatus status) {
       return "Unreachable";
     case MotionStatus::GraspInCollision:
       return "GraspInCollision";
+    case MotionStatus::StraightInfeasible:
+      return "StraightInfeasible";
     case MotionStatus::PlannerError:
       return "PlannerError";
   }
@@ -143,6 +172,154 @@ struct MotionPlanner::Impl {
     si->setup();
     rrt = std::make_shared<og::RRTConnect>(si);
     simplifier = std::make_shared<og::PathSimplifier>(si);
+    for (const std::string& name : robot.jointNames())
+      dofs.push_back(robot.skeleton()->getJoint(name)->getDof(0)->getIndexInSkeleton());
+    for (const Object& o : problem.objects()) grasps.push_back(robot.grasps(o.shape));
+  }
+
+  // True when the TCP at q is at one of the grasps of an object of `a`.
+  bool atGrasp(const Arrangement& a, const JointVector& q) {
+    const Pose tcp = robot.tcpPose(q);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const Pose grasp = a[i].inverse() * tcp;
+      for (const Pose& g : grasps[i])
+        if (approxEqual(grasp, g, kAtGrasp)) return true;
+    }
+    return false;
+  }
+
+  // The TCP's 6D error (angular; linear, world frame) from its pose at the skeleton's current
+  // configuration to `target`.
+  Eigen::Matrix<double, 6, 1> tcpError(const Pose& target) {
+    const Pose tcp = robot.tcpBody()->getWorldTransform() * robot.tcpOffset();
+    Eigen::Matrix<double, 6, 1> e;
+    const Eigen::AngleAxisd turn(target.linear() * tcp.linear().transpose());
+    e.head<3>() = turn.axis() * turn.angle();
+    e.tail<3>() = target.translation() - tcp.translation();
+    return e;
+  }
+
+  // IK near `seed`: damped least squares on the TCP's world Jacobian, from seed to `target`; in
+  // the first iteration a redundant arm also moves in the Jacobian's null space towards the
+  // middle of its joint ranges (the TCP keeps its pose to first order), away from the limits a
+  // straight segment would run into; the later iterations converge onto the target.
+  std::optional<JointVector> localIk(const JointVector& seed, const Pose& target) {
+    const auto n = static_cast<Eigen::Index>(dofs.size());
+    const JointVector middle = (robot.lowerLimits() + robot.upperLimits()) / 2;
+    const JointVector half = (robot.upperLimits() - robot.lowerLimits()) / 2;
+    JointVector q = seed;
+    for (int iteration = 0; iteration < kLocalIkIterations; ++iteration) {
+      robot.setPositions(q);
+      const Eigen::Matrix<double, 6, 1> e = tcpError(target);
+      if (e.head<3>().norm() < kLocalIkTolerance && e.tail<3>().norm() < kLocalIkTolerance)
+        return q;
+      const Eigen::MatrixXd full = robot.skeleton()->getWorldJacobian(
+          robot.tcpBody(), Eigen::Vector3d(robot.tcpOffset().translation()));
+      Eigen::MatrixXd j(6, n);
+      for (Eigen::Index k = 0; k < n; ++k) j.col(k) = full.col(static_cast<Eigen::Index>(dofs[k]));
+      const Eigen::MatrixXd pinv =
+          j.transpose() *
+          (j * j.transpose() + kLocalIkDamping * Eigen::Matrix<double, 6, 6>::Identity()).inverse();
+      q += pinv * e;
+      if (iteration == 0)
+        q += (Eigen::MatrixXd::Identity(n, n) - pinv * j) *
+             (-kLimitAvoidance * (seed - middle).cwiseQuotient(half.cwiseProduct(half)));
+    }
+    return std::nullopt;
+  }
+
+  // The TCP's deviation at q from the line through `origin` along `offset` (m) and from
+  // origin's orientation (rad), whichever is larger.
+  double deviation(const JointVector& q, const Pose& origin, const Eigen::Vector3d& offset) {
+    const Pose tcp = robot.tcpPose(q);
+    const Eigen::Vector3d d = tcp.translation() - origin.translation();
+    const Eigen::Vector3d u = offset.normalized();
+    const double off_line = (d - d.dot(u) * u).norm();
+    const double turned = Eigen::AngleAxisd(tcp.linear() * origin.linear().transpose()).angle();
+    return std::max(off_line, turned);
+  }
+
+  // The straight segment (Cartesian, docs/motion.md) that moves the TCP from its pose at `q0` by
+  // `offset` (world frame), orientation fixed: waypoints every straight_step of travel, each
+  // found by local IK from the one before, within the joint limits, no joint changing by more
+  // than waypoint_step between two (no IK branch jump), the TCP within straight_tolerance of the
+  // line at every waypoint and midway between two, collision-free in the current scene.
+  std::optional<JointPath> straight(const JointVector& q0, const Eigen::Vector3d& offset,
+                                    const char* what, MotionFailure* why) {
+    const Pose origin = robot.tcpPose(q0);
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(offset.norm() / params.straight_step - 1e-9)));
+    JointPath path{q0};
+    for (int i = 1; i <= n; ++i) {
+      Pose target = origin;
+      target.translation() += offset * i / n;
+      const std::optional<JointVector> q = localIk(path.back(), target);
+      const std::string at = std::string(what) + " at " + std::to_string(offset.norm() * i / n) +
+                             " m of " + std::to_string(offset.norm()) + " m";
+      if (!q) return fail(why, MotionStatus::StraightInfeasible, "no IK along the " + at);
+      if (!robot.withinLimits(*q)) {
+        Eigen::Index joint = 0;
+        (q->cwiseMax(robot.lowerLimits()).cwiseMin(robot.upperLimits()) - *q)
+            .cwiseAbs()
+            .maxCoeff(&joint);
+        return fail(why, MotionStatus::StraightInfeasible,
+                    "the " + at + " takes " + robot.jointNames()[static_cast<std::size_t>(joint)] +
+                        " out of its limits: " + describe(*q));
+      }
+      if ((*q - path.back()).cwiseAbs().maxCoeff() > params.waypoint_step)
+        return fail(why, MotionStatus::StraightInfeasible, "IK jumps along the " + at);
+      if (deviation(0.5 * (*q + path.back()), origin, offset) > params.straight_tolerance)
+        return fail(why, MotionStatus::StraightInfeasible,
+                    "the TCP leaves the line along the " + at);
+      path.push_back(*q);
+    }
+    std::string pair;
+    if (!pathValid(path, &pair))
+      return fail(why, MotionStatus::StraightInfeasible,
+                  std::string("the ") + what + " collides: " + pair);
+    return path;
+  }
+
+  // The endpoints' checks, then the straight segments at both ends (`lift`: TRANSFER's lift
+  // and descent, else TRANSIT's retreat and approach at the endpoints that are grasp
+  // configurations of `a`), then plan() between them.
+  std::optional<JointPath> query(const Arrangement& a, const JointVector& from,
+                                 const JointVector& to, bool lift, MotionFailure* why) {
+    ++plans;
+    for (const JointVector* q : {&from, &to})
+      if (q->size() != static_cast<Eigen::Index>(robot.dof()))
+        throw InputError("motion query: configuration has " + std::to_string(q->size()) +
+                         " values for " + std::to_string(robot.dof()) + " joints");
+    if (!robot.withinLimits(from))
+      return fail(why, MotionStatus::OutOfLimits,
+                  "start " + describe(from) + " is outside the joint limits");
+    if (!robot.withinLimits(to))
+      return fail(why, MotionStatus::OutOfLimits,
+                  "goal " + describe(to) + " is outside the joint limits");
+    std::string pair;
+    if (!scene.valid(from, &pair))
+      return fail(why, MotionStatus::StartInCollision, "start configuration collides: " + pair);
+    if (!scene.valid(to, &pair))
+      return fail(why, MotionStatus::GoalInCollision, "goal configuration collides: " + pair);
+
+    std::optional<JointPath> head = JointPath{from}, tail = JointPath{to};
+    if (lift && params.lift_distance > 0) {
+      const Eigen::Vector3d up = Eigen::Vector3d::UnitZ() * params.lift_distance;
+      head = straight(from, up, "lift", why);
+      if (head) tail = straight(to, up, "descent", why);
+    } else if (!lift && params.approach_distance > 0) {
+      // Back along the approach axis: the TCP's -z.
+      const auto back = [&](const JointVector& q) -> Eigen::Vector3d {
+        return -params.approach_distance * robot.tcpPose(q).linear().col(2);
+      };
+      if (atGrasp(a, from)) head = straight(from, back(from), "retreat", why);
+      if (head && atGrasp(a, to)) tail = straight(to, back(to), "approach", why);
+    }
+    if (!head || !tail) return std::nullopt;
+    const double timeout = lift ? params.transfer_timeout : params.transit_timeout;
+    const std::optional<JointPath> middle = plan(head->back(), tail->back(), timeout, why);
+    if (!middle) return std::nullopt;
+    return joined(joined(std::move(*head), *middle), reversed(std::move(*tail)));
   }
 
   // Waypoints every waypoint_step along the given ones.
@@ -168,29 +345,12 @@ struct MotionPlanner::Impl {
     return true;
   }
 
-  // RRTConnect from `from` to `to` in the current scene: checks the endpoints, tries the straight
+  // RRTConnect from `from` to `to` (both valid) in the current scene: tries the straight
   // segment first, then plans, shortcuts, densifies and re-checks the result.
   std::optional<JointPath> plan(const JointVector& from, const JointVector& to, double timeout,
                                 MotionFailure* why) {
-    ++plans;
-    for (const JointVector* q : {&from, &to})
-      if (q->size() != static_cast<Eigen::Index>(robot.dof()))
-        throw InputError("motion query: configuration has " + std::to_string(q->size()) +
-                         " values for " + std::to_string(robot.dof()) + " joints");
-    if (!robot.withinLimits(from))
-      return fail(why, MotionStatus::OutOfLimits,
-                  "start " + describe(from) + " is outside the joint limits");
-    if (!robot.withinLimits(to))
-      return fail(why, MotionStatus::OutOfLimits,
-                  "goal " + describe(to) + " is outside the joint limits");
-    std::string pair;
-    if (!scene.valid(from, &pair))
-      return fail(why, MotionStatus::StartInCollision, "start configuration collides: " + pair);
-    if (!scene.valid(to, &pair))
-      return fail(why, MotionStatus::GoalInCollision, "goal configuration collides: " + pair);
-
-    JointPath straight = densify({from, to});
-    if (pathValid(straight, nullptr)) return straight;
+    JointPath direct = densify({from, to});
+    if (pathValid(direct, nullptr)) return direct;
 
     JointPath path;
     try {
@@ -219,6 +379,7 @@ struct MotionPlanner::Impl {
     path.front() = from;  // exact endpoints, whatever OMPL copied
     path.back() = to;
     path = densify(path);
+    std::string pair;
     if (!pathValid(path, &pair))
       return fail(why, MotionStatus::PlannerError, "planned path fails its re-check: " + pair);
     return path;
@@ -231,6 +392,8 @@ struct MotionPlanner::Impl {
   ob::SpaceInformationPtr si;
   std::shared_ptr<og::RRTConnect> rrt;
   std::shared_ptr<og::PathSimplifier> simplifier;
+  std::vector<std::size_t> dofs;          // skeleton DOF index of each arm joint
+  std::vector<std::vector<Pose>> grasps;  // Robot::grasps of each object
   std::size_t plans = 0;
 };
 
@@ -248,7 +411,7 @@ std::optional<JointPath> MotionPlanner::transit(const Arrangement& a, const Join
                                                 const JointVector& to, MotionFailure* why) {
   impl_->scene.setArrangement(a);
   impl_->scene.setHeld(-1);
-  return impl_->plan(from, to, impl_->params.transit_timeout, why);
+  return impl_->query(a, from, to, false, why);
 }
 
 std::optional<JointPath> MotionPlanner::transfer(const Arrangement& a, int o, const Pose& grasp,
@@ -256,7 +419,7 @@ std::optional<JointPath> MotionPlanner::transfer(const Arrangement& a, int o, co
                                                  MotionFailure* why) {
   impl_->scene.setArrangement(a);
   impl_->scene.setHeld(o, grasp);
-  return impl_->plan(from, to, impl_->params.transfer_timeout, why);
+  return impl_->query(a, from, to, true, why);
 }
 
 std::optional<GraspConfs> MotionPlanner::sampleGraspConfs(const Arrangement& cur, int o,

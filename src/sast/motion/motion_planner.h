@@ -8,16 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "sast/core/joints.h"
 #include "sast/core/pose.h"
 #include "sast/core/problem.h"
 #include "sast/motion/collision_scene.h"
 #include "sast/robot/robot.h"
 
 namespace sast {
-
-/// Waypoints in joint space; straight-line interpolation between consecutive ones is
-/// collision-free (checked at MotionParams::resolution).
-using JointPath = std::vector<JointVector>;
 
 /// Sampled grasp configurations (Alg. 3 SampleGraspConfs): one grasp, IK at both object poses.
 struct GraspConfs {
@@ -36,6 +33,17 @@ struct MotionParams {
   double waypoint_step = 0.1;
   /// m: how deep the held object may sink into another body (resting contact with its support).
   double held_tolerance = 0.002;
+  /// m: TRANSIT's straight approach to a grasp configuration and straight retreat from one,
+  /// along the TCP's approach axis (z); 0: none.
+  double approach_distance = 0.06;
+  /// m: TRANSFER's straight lift from the pick and descent onto the place, along world +z for
+  /// every grasp (a side grasp too: the object leaves its support without sliding); 0: none.
+  double lift_distance = 0.06;
+  /// m: TCP travel between consecutive waypoints (IK solutions) of a straight segment.
+  double straight_step = 0.005;
+  /// m and rad: largest deviation of the TCP from the line and from the segment's fixed
+  /// orientation, at the waypoints of a straight segment and midway between them.
+  double straight_tolerance = 0.001;
   int grasp_attempts = 20;  ///< grasps tried by sampleGraspConfs before giving up
   int ik_solutions = 8;     ///< IK solutions asked for per object pose
   bool shortcut = true;     ///< shortcut RRTConnect's path (OMPL PathSimplifier)
@@ -51,7 +59,10 @@ enum class MotionStatus {
   NoGrasp,           ///< the object's shape has no grasp that fits the gripper
   Unreachable,       ///< no IK solution for any tried grasp
   GraspInCollision,  ///< IK solutions exist but every one collides
-  PlannerError,      ///< OMPL or DART failed (should not happen; the reason says what)
+  /// A straight approach, retreat, lift or descent has no continuous IK within the joint limits,
+  /// or collides (the reason says which)
+  StraightInfeasible,
+  PlannerError,  ///< OMPL or DART failed (should not happen; the reason says what)
 };
 
 /// Name of a status, as in the enum ("GoalInCollision").
@@ -89,9 +100,14 @@ class MotionPlanner {
   std::optional<GraspConfs> sampleGraspConfs(const Arrangement& cur, int o, const Pose& target,
                                              std::mt19937_64& rng, MotionFailure* why = nullptr);
   /// TRANSIT(a, from, to): empty hand, collision-free w.r.t. all objects of a and obstacles.
+  /// An endpoint whose TCP is at a grasp (Robot::grasps) of an object of `a` is a grasp
+  /// configuration: the path leaves `from` by a straight retreat, and reaches `to` by a straight
+  /// approach, of approach_distance along the TCP's approach axis (docs/motion.md).
   std::optional<JointPath> transit(const Arrangement& a, const JointVector& from,
                                    const JointVector& to, MotionFailure* why = nullptr);
   /// TRANSFER(a, o, from, to): holding o with `grasp`, collision-free w.r.t. a \ o and obstacles.
+  /// The path starts with a straight lift of lift_distance (world +z) and ends with the straight
+  /// descent onto `to`.
   std::optional<JointPath> transfer(const Arrangement& a, int o, const Pose& grasp,
                                     const JointVector& from, const JointVector& to,
                                     MotionFailure* why = nullptr);

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "sast/core/joints.h"
 #include "sast/core/pose.h"
 #include "sast/core/problem.h"
 
@@ -18,9 +19,6 @@ class BodyNodeCollisionFilter;
 }
 
 namespace sast {
-
-/// Joint values of the arm, one per arm joint, in jointNames() order (radians or metres).
-using JointVector = Eigen::VectorXd;
 
 /// A primitive collision shape of a robot link, posed in the world.
 struct LinkShape {
