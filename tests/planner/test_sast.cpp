@@ -5,7 +5,6 @@
 #include "sast/core/problem_io.h"
 #include "sast/planner/sast.h"
 #include "sast/validate/validator.h"
-#include "support/plan_checks.h"
 
 namespace sast {
 namespace {
@@ -46,7 +45,7 @@ TEST(Sast, ReversesAStackOfThree) {
   const SastResult result = planner.solve();
   ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
   EXPECT_GE(result.plan.steps.size(), 6u);  // the fewest moves that reverse three cubes
-  test::expectValidPlanButExecution(problem, result.plan);
+  expectValidPlan(problem, result.plan);
 }
 
 TEST(Sast, WithoutMotionChecksPlansTheMotionsAfterwards) {

@@ -10,7 +10,6 @@
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
 #include "sast/validate/validator.h"
-#include "support/plan_checks.h"
 
 namespace sast {
 namespace {
@@ -51,14 +50,12 @@ std::vector<int> objects(const Plan& plan) {
   return out;
 }
 
-/// The validator's full verdict, for the hand-made inputs.
+/// The validator's full verdict, physics replay included: for the hand-made inputs and the
+/// simplified plans, whose replanned motions come from the motion planner.
 void expectValid(const Plan& plan) {
   const ValidationResult v = validatePlan(problem(), plan);
   EXPECT_TRUE(v.valid) << v.message;
 }
-
-/// For simplified plans, whose replanned motions come from the motion planner.
-void expectSimplifiedValid(const Plan& plan) { test::expectValidPlanButExecution(problem(), plan); }
 
 Plan simplify(const Plan& plan, SimplifyReport& report) {
   PlanSimplifier simplifier(problem());
@@ -87,7 +84,7 @@ TEST(Simplify, MergesTwoMovesOfAnObjectInARow) {
   EXPECT_EQ(report.tried, 1 + 4);
   EXPECT_GT(report.stability_checks, 0u);
   EXPECT_GT(report.motion_plans, 0u);
-  expectSimplifiedValid(out);
+  expectValid(out);
 }
 
 TEST(Simplify, AMoveThereAndBackGoesEntirely) {
@@ -101,7 +98,7 @@ TEST(Simplify, AMoveThereAndBackGoesEntirely) {
   EXPECT_EQ(objects(out), (std::vector<int>{kC1, kC0, kC1, kC0}));
   EXPECT_EQ(out.stats.length, 4);
   EXPECT_EQ(report.kept, 1);  // both moves in one change
-  expectSimplifiedValid(out);
+  expectValid(out);
 }
 
 TEST(Simplify, RemovesAMoveThatPlacesWhereItPicks) {
@@ -119,7 +116,7 @@ TEST(Simplify, RemovesAMoveThatPlacesWhereItPicks) {
     EXPECT_EQ(out.steps[k].transit, shortest.steps[k].transit) << k;
     EXPECT_EQ(out.steps[k].transfer, shortest.steps[k].transfer) << k;
   }
-  expectSimplifiedValid(out);
+  expectValid(out);
 }
 
 TEST(Simplify, KeepsAPlanWithoutRedundantMoves) {
@@ -156,7 +153,8 @@ TEST(Simplify, APlannerMadePlanStaysValid) {
   EXPECT_EQ(out.stats.nodes, result.plan.stats.nodes);
   EXPECT_EQ(out.stats.solve_time, result.plan.stats.solve_time);
 
-  test::expectValidPlanButExecution(swap, out);
+  const ValidationResult v = validatePlan(swap, out);
+  EXPECT_TRUE(v.valid) << v.message;
 }
 
 }  // namespace
