@@ -115,6 +115,101 @@ TEST(Simulator, RemovingTheSupportMakesTheRestUnstable) {
   EXPECT_THROW(sim.stableWithout(p.start(), 3), InputError);
 }
 
+// The incremental checks. A stable stack at rest is accepted long before the settle time, and
+// the full simulation agrees.
+TEST(SimulatorIncremental, RestingStackIsAcceptedEarly) {
+  const Problem p = cubes(6);
+  Simulator sim(p);
+  StabilityReport r;
+  EXPECT_TRUE(sim.stableGivenStableWithout(p.start(), 5, &r));
+  const std::size_t fast = sim.stabilitySteps();
+  EXPECT_LT(fast, 300u);
+  EXPECT_LT(r.displacement, 0.1 * p.physics().displacement_tolerance);
+  EXPECT_TRUE(sim.stableWithoutGivenStable(p.start(), 5));
+  const std::size_t incremental = sim.stabilitySteps();
+  EXPECT_TRUE(sim.stable(p.start()));  // the full check runs the whole settle time
+  EXPECT_EQ(sim.stabilitySteps() - incremental, 1000u);
+  EXPECT_EQ(sim.stabilityChecks(), 3u);
+  // Without accept_at_rest the incremental check runs the whole settle time.
+  SimulatorOptions full;
+  full.accept_at_rest = false;
+  Simulator slow(p, full);
+  EXPECT_TRUE(slow.stableGivenStableWithout(p.start(), 5));
+  EXPECT_EQ(slow.stabilitySteps(), 1000u);
+}
+
+TEST(SimulatorIncremental, OverhangingCubeFallsInBoth) {
+  Arrangement a = cubes(6).start();
+  a[5] = at(0.5 + 0.6 * kSide, 0, 5.5 * kSide);
+  Simulator sim(cubes(6, a));
+  StabilityReport r;
+  EXPECT_FALSE(sim.stable(a));
+  EXPECT_FALSE(sim.stableGivenStableWithout(a, 5, &r));
+  EXPECT_EQ(r.object, 5);
+  EXPECT_GE(r.displacement, sim.problem().physics().displacement_tolerance);
+}
+
+// A cube whose centre of mass lies just beyond the edge of its support starts tipping slowly:
+// early acceptance must not take it for resting. kTipMargin is the least overhang beyond the
+// edge (in m) the fast path is documented to catch (docs/simulator.md).
+TEST(SimulatorIncremental, SlowlyTippingCubeIsRejected) {
+  constexpr double kTipMargin = 1e-4;
+  Arrangement a = cubes(2).start();
+  a[1] = at(0.5 + kSide / 2 + kTipMargin, 0, 1.5 * kSide);
+  Simulator sim(cubes(2, a));
+  EXPECT_FALSE(sim.stable(a));
+  EXPECT_FALSE(sim.stableGivenStableWithout(a, 1));
+  // Just inside the edge it rests, and is accepted early.
+  a[1] = at(0.5 + kSide / 2 - 10 * kTipMargin, 0, 1.5 * kSide);
+  const std::size_t before = sim.stabilitySteps();
+  EXPECT_TRUE(sim.stableGivenStableWithout(a, 1));
+  EXPECT_LT(sim.stabilitySteps() - before, 1000u);
+  EXPECT_TRUE(sim.stable(a));
+}
+
+TEST(SimulatorIncremental, RemovingASupportIsUnstable) {
+  const Problem p = cubes(3);
+  Simulator sim(p);
+  StabilityReport r;
+  EXPECT_FALSE(sim.stableWithoutGivenStable(p.start(), 1, &r));
+  EXPECT_EQ(r.object, 2);
+  EXPECT_TRUE(sim.stableWithoutGivenStable(p.start(), 2));
+  EXPECT_THROW(sim.stableWithoutGivenStable(p.start(), 3), InputError);
+  EXPECT_THROW(sim.stableGivenStableWithout(p.start(), -1), InputError);
+}
+
+TEST(SimulatorIncremental, RemovingAFreeCubeNeedsNoSimulation) {
+  Arrangement a = cubes(3).start();
+  a[2] = at(0.7, 0.2, kSide / 2);  // alone on the table, far from the stack c0, c1
+  Simulator sim(cubes(3, a));
+  StabilityReport r;
+  EXPECT_TRUE(sim.stableWithoutGivenStable(a, 2, &r));
+  EXPECT_EQ(sim.stabilitySteps(), 0u);
+  EXPECT_EQ(r.object, -1);
+  EXPECT_EQ(sim.stabilityChecks(), 1u);
+  // A cube 1 cm beside it (within twice the 5 mm tolerance) is simulated.
+  a[1] = at(0.7 + kSide + 0.009, 0.2, kSide / 2);
+  EXPECT_TRUE(sim.stableWithoutGivenStable(a, 2, &r));
+  EXPECT_EQ(r.object, 1);
+  EXPECT_GT(sim.stabilitySteps(), 0u);
+}
+
+TEST(SimulatorIncremental, UnstablePlacementIsRejectedWithFarObjectsParked) {
+  Arrangement a = cubes(4).start();  // c0, c1 stacked at (0.5, 0)
+  a[2] = at(0.7, 0.2, kSide / 2);
+  a[3] = at(0.7 + 0.6 * kSide, 0.2, 1.5 * kSide);  // moved onto c2, overhanging 60%
+  Simulator sim(cubes(4, a));
+  StabilityReport r;
+  EXPECT_FALSE(sim.stableGivenStableWithout(a, 3, &r));
+  EXPECT_EQ(r.object, 3);
+  EXPECT_FALSE(sim.stable(a));
+  // Placed squarely, it is stable; the stack far away was not simulated (its cubes are not
+  // reported even though they drift a little).
+  a[3] = at(0.7, 0.2, 1.5 * kSide);
+  EXPECT_TRUE(sim.stableGivenStableWithout(a, 3, &r));
+  EXPECT_TRUE(r.object == 2 || r.object == 3);
+}
+
 TEST(Simulator, DroppedCubeSettlesOnTheTable) {
   Arrangement a = {at(0.5, 0.1, 0.2, 0.3)};
   Simulator sim(cubes(1, a));

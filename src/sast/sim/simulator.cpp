@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sast/sim/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <dart/collision/CollisionGroup.hpp>
 #include <dart/collision/CollisionObject.hpp>
@@ -81,8 +82,15 @@ dc::CollisionDetectorPtr makeDetector(CollisionBackend backend) {
 /// m/s, the fastest DART pushes penetrating bodies apart (see the constructor).
 constexpr double kMaxErrorReductionVelocity = 0.01;
 
-/// Where a removed object is parked: far below everything, immobile.
-const Pose kParked = poseFromXyzRpy({0, 0, -1000}, Eigen::Vector3d::Zero());
+/// Where removed object i is parked: far below everything, immobile, apart from the others.
+Pose parkedPose(std::size_t i) {
+  return poseFromXyzRpy({10.0 * static_cast<double>(i), 0, -1000}, Eigen::Vector3d::Zero());
+}
+
+/// Half extents of the world-axis-aligned box around `shape` at `pose`.
+Eigen::Vector3d aabbHalfExtents(const Shape& shape, const Pose& pose) {
+  return pose.linear().cwiseAbs() * shape.halfExtents();
+}
 
 }  // namespace
 
@@ -119,15 +127,16 @@ struct Simulator::World {
     obstacle_group->addShapeFramesOf(obstacles.get());
   }
 
-  /// Puts the objects at `a`, at rest, `removed` (if >= 0) parked out of the world, and clears
-  /// all state a previous simulation left behind.
-  void place(const Arrangement& a, int removed) {
+  /// Puts the objects at `a`, at rest, those without present[i] parked out of the world
+  /// (all present when `present` is empty), and clears all state a previous simulation left
+  /// behind.
+  void place(const Arrangement& a, const std::vector<bool>& present = {}) {
     if (backend == CollisionBackend::Bullet) installDetector();
     for (std::size_t i = 0; i < objects.size(); ++i) {
       dd::Skeleton& s = *objects[i];
-      const bool parked = static_cast<int>(i) == removed;
+      const bool parked = !present.empty() && !present[i];
       s.setMobile(!parked);
-      s.setPositions(dd::FreeJoint::convertToPositions(parked ? kParked : a[i]));
+      s.setPositions(dd::FreeJoint::convertToPositions(parked ? parkedPose(i) : a[i]));
       s.resetVelocities();
       s.resetAccelerations();
       s.clearExternalForces();
@@ -141,6 +150,14 @@ struct Simulator::World {
 
   double displacement(std::size_t i, const Pose& from) const {
     return objectDisplacement(shapes[i], from, pose(i));
+  }
+
+  /// An upper bound of the speed of any point of object i (m/s): |v| + |ω| r, r the distance
+  /// from the centre to a bounding-box corner.
+  double cornerSpeed(std::size_t i) const {
+    const dd::BodyNode* b = objects[i]->getBodyNode(0);
+    return b->getLinearVelocity().norm() +
+           b->getAngularVelocity().norm() * shapes[i].halfExtents().norm();
   }
 };
 
@@ -225,12 +242,17 @@ void checkSize(const Arrangement& a, const Problem& p) {
                      " poses, got " + std::to_string(a.size()));
 }
 
+void checkIndex(int o, const Problem& p, const char* check) {
+  if (o < 0 || o >= static_cast<int>(p.objects().size()))
+    throw InputError(std::string(check) + ": no object with index " + std::to_string(o));
+}
+
 }  // namespace
 
 bool Simulator::collisionFree(const Arrangement& a, CollisionReport* report) {
   checkSize(a, problem_);
   World& w = *world_;
-  w.place(a, -1);
+  w.place(a);
   const dc::CollisionOption option(true, 1000u);
   // Each collide() call starts its result afresh.
   dc::CollisionResult among, with_obstacles;
@@ -261,40 +283,99 @@ bool Simulator::collisionFree(const Arrangement& a, CollisionReport* report) {
 }
 
 bool Simulator::stable(const Arrangement& a, StabilityReport* report) {
-  return runStability(a, -1, report);
+  checkSize(a, problem_);
+  return runStability(a, std::vector<bool>(a.size(), true), false, report);
 }
 
 bool Simulator::stableWithout(const Arrangement& a, int removed, StabilityReport* report) {
-  if (removed < 0 || removed >= static_cast<int>(problem_.objects().size()))
-    throw InputError("stableWithout: no object with index " + std::to_string(removed));
-  return runStability(a, removed, report);
+  checkSize(a, problem_);
+  checkIndex(removed, problem_, "stableWithout");
+  std::vector<bool> simulated(a.size(), true);
+  simulated[static_cast<std::size_t>(removed)] = false;
+  return runStability(a, simulated, false, report);
 }
 
-bool Simulator::runStability(const Arrangement& a, int removed, StabilityReport* report) {
+bool Simulator::stableGivenStableWithout(const Arrangement& a, int o, StabilityReport* report) {
   checkSize(a, problem_);
-  ++stability_checks_;
-  World& w = *world_;
-  w.place(a, removed);
+  checkIndex(o, problem_, "stableGivenStableWithout");
+  return runStability(a, island(a, o), options_.accept_at_rest, report);
+}
+
+bool Simulator::stableWithoutGivenStable(const Arrangement& a, int o, StabilityReport* report) {
+  checkSize(a, problem_);
+  checkIndex(o, problem_, "stableWithoutGivenStable");
+  std::vector<bool> simulated = island(a, o);
+  simulated[static_cast<std::size_t>(o)] = false;
+  return runStability(a, simulated, options_.accept_at_rest, report);
+}
+
+double Simulator::restSpeed() const {
   const PhysicsParams& ph = problem_.physics();
-  const long steps = std::lround(ph.settle_time / ph.time_step);
+  const double t = ph.settle_time, w = options_.rest_window;
+  return ph.displacement_tolerance * w / (2 * t * (t + w));
+}
+
+std::vector<bool> Simulator::island(const Arrangement& a, int o) const {
+  const double margin = options_.island_margin >= 0 ? options_.island_margin
+                                                    : 2 * problem_.physics().displacement_tolerance;
+  const std::vector<Shape>& shapes = world_->shapes;
+  std::vector<Eigen::Vector3d> half(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    half[i] = aabbHalfExtents(shapes[i], a[i]) + Eigen::Vector3d::Constant(margin / 2);
+  std::vector<bool> in(a.size(), false);
+  std::vector<std::size_t> todo{static_cast<std::size_t>(o)};
+  in[static_cast<std::size_t>(o)] = true;
+  while (!todo.empty()) {
+    const std::size_t i = todo.back();
+    todo.pop_back();
+    for (std::size_t j = 0; j < a.size(); ++j) {
+      if (in[j]) continue;
+      // Boxes grown by half the margin each overlap: the shapes may be within the margin.
+      const Eigen::Vector3d gap =
+          (a[i].translation() - a[j].translation()).cwiseAbs() - half[i] - half[j];
+      if (gap.maxCoeff() <= 0) {
+        in[j] = true;
+        todo.push_back(j);
+      }
+    }
+  }
+  return in;
+}
+
+bool Simulator::runStability(const Arrangement& a, const std::vector<bool>& simulated,
+                             bool accept_at_rest, StabilityReport* report) {
+  ++stability_checks_;
+  if (report) *report = StabilityReport{};
+  if (std::none_of(simulated.begin(), simulated.end(), [](bool s) { return s; })) return true;
+  World& w = *world_;
+  w.place(a, simulated);
+  const PhysicsParams& ph = problem_.physics();
+  const double dt = ph.time_step;
+  const long steps = std::lround(ph.settle_time / dt);
+  const long window = std::max(1L, std::lround(options_.rest_window / dt));
+  const double rest_speed = restSpeed();
   std::vector<double> moved(a.size(), 0.0);
+  std::vector<long> resting(a.size(), 0);  // consecutive steps below rest_speed
   bool ok = true;
   for (long k = 0; k < steps && (ok || !options_.early_exit); ++k) {
     w.world->step();
+    ++stability_steps_;
+    bool at_rest = accept_at_rest;
     for (std::size_t i = 0; i < a.size(); ++i) {
-      if (static_cast<int>(i) == removed) continue;
+      if (!simulated[i]) continue;
       const double d = w.displacement(i, a[i]);
       // NaN (a diverged simulation) counts as moved.
       moved[i] = std::isnan(d) ? INFINITY : std::max(moved[i], d);
       if (!(moved[i] < ph.displacement_tolerance)) ok = false;
+      resting[i] = w.cornerSpeed(i) < rest_speed ? resting[i] + 1 : 0;
+      at_rest = at_rest && resting[i] >= window && moved[i] <= ph.displacement_tolerance / 2;
     }
+    if (ok && at_rest) break;
   }
-  if (report) {
-    *report = StabilityReport{};
+  if (report)
     for (std::size_t i = 0; i < a.size(); ++i)
-      if (static_cast<int>(i) != removed && (report->object < 0 || moved[i] > report->displacement))
+      if (simulated[i] && (report->object < 0 || moved[i] > report->displacement))
         *report = StabilityReport{static_cast<int>(i), moved[i]};
-  }
   return ok;
 }
 
@@ -302,7 +383,7 @@ std::optional<Arrangement> Simulator::settle(const Arrangement& a, double max_ti
                                              const std::function<bool()>& stop) {
   checkSize(a, problem_);
   World& w = *world_;
-  w.place(a, -1);
+  w.place(a);
   const double dt = problem_.physics().time_step;
   const long interval = std::max(1L, std::lround(options_.rest_interval / dt));
   const long steps = std::lround(max_time / dt);

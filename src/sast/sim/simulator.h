@@ -52,6 +52,16 @@ struct SimulatorOptions {
   bool early_exit = true;           ///< stable() stops once an object exceeds the tolerance
   double rest_interval = 0.1;       ///< s, settle() checks for rest at this period
   double rest_epsilon = 1e-4;       ///< m, max motion within one interval that counts as rest
+  /// The incremental checks (stableGivenStableWithout(), stableWithoutGivenStable()) answer
+  /// true before physics().settle_time once every simulated object has been at rest for
+  /// rest_window (restSpeed()) and moved at most half the displacement tolerance. stable() and
+  /// stableWithout() always simulate the whole settle time.
+  bool accept_at_rest = true;
+  double rest_window = 0.1;  ///< s, how long objects must be at rest for accept_at_rest
+  /// m, the incremental checks simulate only the objects transitively within this distance of
+  /// the moved or removed object (their bounding boxes, obstacles not counted); negative: twice
+  /// physics().displacement_tolerance, the least that is exact (docs/simulator.md).
+  double island_margin = -1;
 };
 
 /// Embedded physics (DART 6.12). One per thread, never shared. Built from a Problem: obstacles are
@@ -85,6 +95,33 @@ class Simulator {
   /// stable(α \ o): the same with object `removed` taken out of the world.
   bool stableWithout(const Arrangement& a, int removed, StabilityReport* report = nullptr);
 
+  /// The planner's incremental checks. Each answers the same question as stable() or
+  /// stableWithout() but assumes what the caller knows about a closely related arrangement,
+  /// and is only right under that assumption:
+  /// - only the objects in the island of the changed object `o` (those transitively within
+  ///   options().island_margin of it, by bounding boxes; obstacles do not link) are simulated;
+  ///   the others are parked out of the world. They behave as in the known-stable arrangement
+  ///   (islands more than twice the displacement tolerance apart cannot touch before one of
+  ///   them has moved beyond it), so they cannot change the answer;
+  /// - with options().accept_at_rest the check ends with true once every simulated object has
+  ///   rested for options().rest_window (speed below restSpeed(), displacement at most half
+  ///   the tolerance). It misses instabilities that start slower than that: a cube whose
+  ///   centre of mass lies less than ~0.1 mm beyond its supporting edge (docs/simulator.md).
+  /// `report` covers the simulated objects only (object -1 when none was simulated).
+  ///
+  /// Stable(α) given that Stable(α \ o) holds (e.g. α = α_cur with o moved, where α_cur \ o
+  /// was found stable): simulates the island of o in α.
+  bool stableGivenStableWithout(const Arrangement& a, int o, StabilityReport* report = nullptr);
+  /// Stable(α \ o) given that Stable(α) holds (e.g. α a vertex of the planner's tree): simulates
+  /// the island of o in α without o, and answers true at once when no object is near o.
+  bool stableWithoutGivenStable(const Arrangement& a, int o, StabilityReport* report = nullptr);
+
+  /// m/s, the corner speed below which options().accept_at_rest counts an object as at rest:
+  /// D·W / (2T(T + W)) for tolerance D, settle time T and window W, so that an object slower
+  /// than that all along the window, moving on with the acceleration the window allows
+  /// (speed change up to twice this over W), travels less than D/2 in the remaining time.
+  double restSpeed() const;
+
   /// Simulates `a` from rest until no object moves more than options().rest_epsilon within
   /// options().rest_interval; returns the resting arrangement, or nullopt when that takes
   /// longer than `max_time` (s) or an object's centre leaves the workspace's x-y bounds or
@@ -93,17 +130,24 @@ class Simulator {
   std::optional<Arrangement> settle(const Arrangement& a, double max_time = 3.0,
                                     const std::function<bool()>& stop = {});
 
-  /// Number of stable() and stableWithout() calls so far.
+  /// Number of stability checks (stable(), stableWithout() and the incremental ones) so far.
   std::size_t stabilityChecks() const { return stability_checks_; }
+  /// Number of physics steps all stability checks simulated so far.
+  std::size_t stabilitySteps() const { return stability_steps_; }
 
  private:
   struct World;
-  bool runStability(const Arrangement& a, int removed, StabilityReport* report);
+  /// Simulates the objects i with simulated[i] (the others parked) and judges them.
+  bool runStability(const Arrangement& a, const std::vector<bool>& simulated, bool accept_at_rest,
+                    StabilityReport* report);
+  /// The objects transitively within options().island_margin of object `o` in `a`, o included
+  std::vector<bool> island(const Arrangement& a, int o) const;
 
   Problem problem_;
   SimulatorOptions options_;
   std::unique_ptr<World> world_;
   std::size_t stability_checks_ = 0;
+  std::size_t stability_steps_ = 0;
 };
 
 }  // namespace sast
