@@ -102,11 +102,13 @@ void Sast::reportProgress() {
 // Stable(α_cur \ o), memoised per vertex and object. α_next \ o is the same arrangement (α_next
 // differs from α_cur only in o), so this is also the paper's check Stable(α_next \ o). Then
 // Stable(α_next): o must rest at its new pose too, so that every vertex is a valid arrangement.
+// Both are the simulator's incremental checks: α_cur is stable (every vertex is), and the second
+// runs only once Stable(α_next \ o) holds.
 bool Sast::stableMove(ArrangementTree& tree, int cur, int o, const Arrangement& next) {
   Stopwatch watch(profile_.stability);
   signed char& memo = tree[cur].stable_without[static_cast<std::size_t>(o)];
-  if (memo < 0) memo = sim_.stableWithout(tree[cur].arrangement, o) ? 1 : 0;
-  return memo == 1 && sim_.stable(next);
+  if (memo < 0) memo = sim_.stableWithoutGivenStable(tree[cur].arrangement, o) ? 1 : 0;
+  return memo == 1 && sim_.stableGivenStableWithout(next, o);
 }
 
 // Algorithm 3. `other` and `target_vertex` are set for connectTarget = true: `target` is then
