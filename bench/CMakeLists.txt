@@ -4,3 +4,8 @@ find_package(benchmark REQUIRED)
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE sast::sast benchmark::benchmark)
 target_compile_options(bench_sim PRIVATE -Wall -Wextra)
+
+# Agreement of the incremental stability checks with the full ones (docs/simulator.md).
+add_executable(sim_agreement sim_agreement.cpp)
+target_link_libraries(sim_agreement PRIVATE sast::sast)
+target_compile_options(sim_agreement PRIVATE -Wall -Wextra)

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The simulator's measurements behind docs/simulator.md: time per stability check of a resting
 // 6-cube stack and of one with an overhanging top cube, with each collision detector and LCP
-// solver, and the displacement each lets the resting stack drift (counter `drift_m`).
+// solver, and the displacement each lets the resting stack drift (counter `drift_m`); the full
+// checks against the planner's incremental ones (stableGivenStableWithout(),
+// stableWithoutGivenStable()) on the same scenes.
 //   build/bench/bench_sim [--benchmark_filter=Dart]
 #include <benchmark/benchmark.h>
 
@@ -67,6 +69,62 @@ void collisionCheck(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sim.collisionFree(p.start()));
 }
 
+/// How a check is made in the full-versus-incremental benchmarks.
+enum Check { kFull, kIsland, kIslandAtRest };
+
+/// The simulator options of check kind range(0).
+SimulatorOptions checkOptions(const benchmark::State& state) {
+  SimulatorOptions o;
+  o.accept_at_rest = state.range(0) == kIslandAtRest;
+  return o;
+}
+
+/// The resting stack of 5 with c5 on the table beside it, as a planner's move puts it: stable()
+/// (range(0) = kFull) or stableGivenStableWithout(·, c5) (only c5 is simulated; kIslandAtRest:
+/// with early acceptance too).
+void placeBeside(benchmark::State& state) {
+  const Problem p = stack6();
+  Arrangement a = p.start();
+  a[5] = at(0.5, 0.2, kSide / 2);
+  Simulator sim(p, checkOptions(state));
+  bool stable = false;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(stable = state.range(0) == kFull ? sim.stable(a)
+                                                              : sim.stableGivenStableWithout(a, 5));
+  state.counters["stable"] = stable;
+}
+
+/// The top cube of the resting stack set back on it: stable() against
+/// stableGivenStableWithout(·, c5), whose island is the whole stack.
+void placeOnTop(benchmark::State& state) {
+  const Problem p = stack6();
+  Simulator sim(p, checkOptions(state));
+  bool stable = false;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(stable = state.range(0) == kFull
+                                          ? sim.stable(p.start())
+                                          : sim.stableGivenStableWithout(p.start(), 5));
+  state.counters["stable"] = stable;
+}
+
+/// The top cube taken off the resting stack: stableWithout() against
+/// stableWithoutGivenStable().
+void removeTop(benchmark::State& state) {
+  const Problem p = stack6();
+  Simulator sim(p, checkOptions(state));
+  bool stable = false;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(stable = state.range(0) == kFull
+                                          ? sim.stableWithout(p.start(), 5)
+                                          : sim.stableWithoutGivenStable(p.start(), 5));
+  state.counters["stable"] = stable;
+}
+
+void checkKinds(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"check"})->Arg(kFull)->Arg(kIsland)->Arg(kIslandAtRest);
+  b->Unit(benchmark::kMillisecond);
+}
+
 /// Arguments: detector, LCP solver, then each of `extra` as a third argument (if any).
 void configurations(benchmark::internal::Benchmark* b, const std::vector<int64_t>& extra) {
   for (CollisionBackend d :
@@ -90,6 +148,9 @@ void overhangs(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(restingStack)->Apply(detectorsAndSolvers);
 BENCHMARK(overhangingStack)->Apply(overhangs);
+BENCHMARK(placeBeside)->Apply(checkKinds);
+BENCHMARK(placeOnTop)->Apply(checkKinds);
+BENCHMARK(removeTop)->Apply(checkKinds);
 BENCHMARK(collisionCheck)->Apply(detectorsAndSolvers)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
