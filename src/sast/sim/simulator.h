@@ -90,6 +90,10 @@ class Simulator {
   /// Definition 2 of the paper: from `a` at rest, step physics().settle_time; true when every
   /// object's displacement (objectDisplacement() from its pose in `a`) stays below
   /// physics().displacement_tolerance all along. `report` gets the object that moved most.
+  /// It assumes nothing about `a` and takes no shortcut: every object is simulated for the
+  /// whole settle time when stable (with options().early_exit it stops at the first object
+  /// beyond the tolerance, which cannot change the answer). The shortcuts, and what they
+  /// assume, are those of stableGivenStableWithout() and stableWithoutGivenStable().
   bool stable(const Arrangement& a, StabilityReport* report = nullptr);
 
   /// stable(α \ o): the same with object `removed` taken out of the world.
@@ -106,7 +110,7 @@ class Simulator {
   /// - with options().accept_at_rest the check ends with true once every simulated object has
   ///   rested for options().rest_window (speed below restSpeed(), displacement at most half
   ///   the tolerance). It misses instabilities that start slower than that: a cube whose
-  ///   centre of mass lies less than ~0.1 mm beyond its supporting edge (docs/simulator.md).
+  ///   centre of mass lies less than ~10 µm beyond its supporting edge (docs/simulator.md).
   /// `report` covers the simulated objects only (object -1 when none was simulated).
   ///
   /// Stable(α) given that Stable(α \ o) holds (e.g. α = α_cur with o moved, where α_cur \ o
