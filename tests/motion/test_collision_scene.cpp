@@ -86,6 +86,16 @@ TEST(CollisionScene, HeldCubeRestsOnTheTableButMustNotSinkIntoIt) {
     }
     EXPECT_TRUE(any);
   }
+  // 1 mm into the table without the allowance (TRANSFER's free part): a collision.
+  const Pose sunk = test::cubeAt(0.5, 0.0) * Eigen::Translation3d(0, 0, -0.001);
+  const auto q = test::validIk(planner, sunk * grasp, rng);
+  ASSERT_TRUE(q);
+  scene.setHeldAllowance(false);
+  std::string why;
+  EXPECT_FALSE(scene.valid(*q, &why));
+  EXPECT_TRUE(names(why, "held c0", "table")) << why;
+  scene.setHeldAllowance(true);
+  EXPECT_TRUE(scene.valid(*q));
 }
 
 TEST(CollisionScene, HeldCubeIsCheckedAgainstOtherCubesNotAgainstTheHand) {

@@ -68,6 +68,7 @@ struct CollisionScene::Impl {
     enum Part { Link, Obstacle, Object, Held } part;
     int index;  ///< Link: rigid part of the robot; Obstacle, Object, Held: problem index
     std::string name;
+    bool full = false;  ///< Held: the full-size copy (else the one shrunk by the tolerance)
   };
 
   // Decides which pairs of the single group are checked (see the class comment).
@@ -79,6 +80,7 @@ struct CollisionScene::Impl {
       const Entry* y = &scene->entry(b);
       if (x->part > y->part) std::swap(x, y);
       if (scene->calibrating) return scene->calibrationIgnores(*x, *y);
+      if (y->part == Entry::Held && y->full == scene->allowance) return true;  // the other copy
       const int held = scene->held;
       switch (x->part) {
         case Entry::Link:
@@ -127,10 +129,12 @@ struct CollisionScene::Impl {
       f->setShape(makeShape(obj.shape));
       add(f.get(), {Entry::Object, static_cast<int>(i), obj.name});
       objects.push_back(f);
-      auto h = std::make_shared<SimpleFrame>(robot.tcpBody(), "held " + obj.name);
-      h->setShape(makeShape(obj.shape, tolerance));
-      add(h.get(), {Entry::Held, static_cast<int>(i), "held " + obj.name});
-      held_frames.push_back(h);
+      for (const bool full : {false, true}) {
+        auto h = std::make_shared<SimpleFrame>(robot.tcpBody(), "held " + obj.name);
+        h->setShape(makeShape(obj.shape, full ? 0.0 : tolerance));
+        add(h.get(), {Entry::Held, static_cast<int>(i), "held " + obj.name, full});
+        held_frames.push_back(h);
+      }
     }
     calibrate();
   }
@@ -288,6 +292,7 @@ struct CollisionScene::Impl {
   int hand_part = -1;
   std::vector<int> parent_part;  // part reached through the arm joint at a part's root, or -1
   int held = -1;
+  bool allowance = true;  // the held object's shrunk copy is checked, else its full-size one
   std::size_t checks = 0;
 };
 
@@ -308,8 +313,12 @@ void CollisionScene::setHeld(int o, const Pose& grasp) {
     throw InputError("held object: index " + std::to_string(o) + " out of range");
   impl_->held = o;
   if (o >= 0)
-    impl_->held_frames[o]->setRelativeTransform(impl_->robot.tcpOffset() * grasp.inverse());
+    for (std::size_t k : {0, 1})
+      impl_->held_frames[2 * static_cast<std::size_t>(o) + k]->setRelativeTransform(
+          impl_->robot.tcpOffset() * grasp.inverse());
 }
+
+void CollisionScene::setHeldAllowance(bool on) { impl_->allowance = on; }
 
 int CollisionScene::held() const { return impl_->held; }
 

@@ -22,7 +22,8 @@ namespace sast {
 /// (the base in the table it is mounted on: MoveIt's "always in collision"), the
 /// held object vs obstacles, objects and the links outside the hand. The held object is shrunk by
 /// `held_tolerance` (m) on every side, so that resting contact with its support, or a
-/// penetration below that depth, is not a collision. Objects among themselves and with obstacles
+/// penetration below that depth, is not a collision; setHeldAllowance(false) checks a full-size
+/// copy instead. Objects among themselves and with obstacles
 /// are not checked: that is the Simulator's question.
 class CollisionScene {
  public:
@@ -37,6 +38,9 @@ class CollisionScene {
   /// Attaches object `o` to the TCP at `grasp` (TCP pose in the object's frame) and removes its
   /// copy in the world; o = -1 releases it (TRANSIT).
   void setHeld(int o, const Pose& grasp = Pose::Identity());
+  /// Whether the held object gets its resting-contact allowance (shrunk by held_tolerance, the
+  /// default) or is checked at full size (TRANSFER's free part, clear of every support).
+  void setHeldAllowance(bool on);
   /// The held object, or -1.
   int held() const;
 

@@ -316,8 +316,21 @@ struct MotionPlanner::Impl {
       if (head && atGrasp(a, to)) tail = straight(to, back(to), "approach", why);
     }
     if (!head || !tail) return std::nullopt;
-    const double timeout = lift ? params.transfer_timeout : params.transit_timeout;
-    const std::optional<JointPath> middle = plan(head->back(), tail->back(), timeout, why);
+    // TRANSFER's free part, after a lift, is planned with the held object at full size: it is
+    // clear of its supports there, and may not graze the other objects either.
+    const bool clear = lift && params.lift_distance > 0;
+    std::optional<JointPath> middle;
+    if (clear) scene.setHeldAllowance(false);
+    if (clear && !scene.valid(head->back(), &pair))
+      fail(why, MotionStatus::StraightInfeasible,
+           "after the lift the held object collides: " + pair);
+    else if (clear && !scene.valid(tail->back(), &pair))
+      fail(why, MotionStatus::StraightInfeasible,
+           "before the descent the held object collides: " + pair);
+    else
+      middle = plan(head->back(), tail->back(),
+                    lift ? params.transfer_timeout : params.transit_timeout, why);
+    scene.setHeldAllowance(true);
     if (!middle) return std::nullopt;
     return joined(joined(std::move(*head), *middle), reversed(std::move(*tail)));
   }
