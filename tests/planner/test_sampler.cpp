@@ -80,12 +80,14 @@ TEST(SampleArrangement, StopsAsSoonAsAsked) {
   EXPECT_EQ(calls, 11);
 }
 
-// On rotate-seed1 the second thread's first sample takes minutes to settle on the bumps; the
-// destructor must not wait for it. A behavioural bound with a generous margin, not a timing.
+// On rotate-seed1, with 3 s of settle time, the second thread's first sample takes minutes to
+// settle on the bumps; the destructor must not wait for it. A behavioural bound with a generous
+// margin, not a timing.
 TEST(ArrangementSampler, StopsThreadsInsideALongSettle) {
   const Problem problem = generate("rotate", 1);
   SamplerParams params;
   params.threads = 2;
+  params.settle_time = 3.0;
   auto sampler = std::make_unique<ArrangementSampler>(problem, params, 1);
   sampler->next(ompl::base::timedPlannerTerminationCondition(0.5));
   const auto begin = std::chrono::steady_clock::now();

@@ -26,7 +26,7 @@ namespace sast {
 /// Parameters of SampleArrangement.
 struct SamplerParams {
   int threads = 1;             ///< sampling threads, each with its own Simulator
-  double settle_time = 3.0;    ///< s, simulated time allowed for a sample to come to rest
+  double settle_time = 1.0;    ///< s, simulated time allowed for a sample to come to rest
   int pose_attempts = 1000;    ///< pose redraws allowed to remove intersections, then restart
   std::size_t queue_size = 4;  ///< samples kept ready per thread
 };

@@ -65,10 +65,10 @@ std::string profileSummary(const SastProfile& p) {
   return fmt::format(
       "time (s): sample wait {:.2f}, nearest {:.3f}, collision {:.2f}, stability {:.2f}, "
       "grasps {:.2f}, motion {:.2f}; {} samples of {} rounds, {} extends, {} moves: {} "
-      "collide, {} unstable, {} without grasp, {} without motion, {} edges",
+      "collide, {} unstable, {} without grasp ({} without IK), {} without motion, {} edges",
       p.sample_wait, p.nearest, p.collision, p.stability, p.grasps, p.motion, p.samples,
-      p.sample_rounds, p.extends, p.moves, p.collisions, p.unstable, p.no_grasp, p.no_motion,
-      p.edges);
+      p.sample_rounds, p.extends, p.moves, p.collisions, p.unstable, p.no_grasp, p.no_ik,
+      p.no_motion, p.edges);
 }
 
 Sast::Sast(const Problem& problem, SastParams params)
@@ -152,12 +152,14 @@ Sast::ExtendResult Sast::extend(ArrangementTree& tree, int from, const Arrangeme
     for (int attempt = 0; attempt < params_.move_attempts && !edge && !*ptc_; ++attempt) {
       // SampleGraspConfs: before the stability checks, which cost far more.
       std::optional<GraspConfs> confs;
+      MotionFailure why;
       {
         Stopwatch watch(profile_.grasps);
-        confs = motion_.sampleGraspConfs(tree[cur].arrangement, o, target[io], rng_);
+        confs = motion_.sampleGraspConfs(tree[cur].arrangement, o, target[io], rng_, &why);
       }
       if (!confs) {
         ++profile_.no_grasp;
+        if (why.status == MotionStatus::Unreachable) ++profile_.no_ik;
         continue;
       }
       if (*ptc_) break;

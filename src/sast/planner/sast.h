@@ -67,8 +67,11 @@ struct SastProfile {
   std::size_t collisions = 0;     ///< moves rejected by CollisionFree(α_next)
   std::size_t unstable = 0;       ///< moves rejected by Stable(α_cur \ o) or Stable(α_next)
   std::size_t no_grasp = 0;       ///< SampleGraspConfs failures
-  std::size_t no_motion = 0;      ///< TRANSIT / TRANSFER failures (connecting TRANSIT included)
-  std::size_t edges = 0;          ///< moves that became edges
+  /// of which no IK solution at the pick or the place pose for any grasp tried (Unreachable);
+  /// the others had IK solutions that all collided (GraspInCollision)
+  std::size_t no_ik = 0;
+  std::size_t no_motion = 0;  ///< TRANSIT / TRANSFER failures (connecting TRANSIT included)
+  std::size_t edges = 0;      ///< moves that became edges
 };
 
 /// One line: where the time went and how the moves fared.
