@@ -21,6 +21,7 @@ struct BenchOptions {
   std::vector<std::string> inputs;
   BenchParams params;
   bool no_motion_checks = false;
+  bool uniform_orientations = false;
   bool no_simplify = false;
   std::string log;      ///< empty: none
   std::string summary;  ///< empty: stdout
@@ -37,6 +38,7 @@ void checkWritable(const std::string& path, const std::string& option) {
 
 int runBench(BenchOptions opts) {
   opts.params.motion_checks = !opts.no_motion_checks;
+  if (opts.uniform_orientations) opts.params.orientation = SampleOrientation::Uniform;
   opts.params.simplify = !opts.no_simplify;
   checkWritable(opts.log, "--log");
   checkWritable(opts.summary, "--summary");
@@ -103,6 +105,7 @@ void addBench(CLI::App& app, int& status) {
   cmd->add_option("--threads", opts->params.threads, "threads sampling stable arrangements")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--uniform-orientations", opts->uniform_orientations, kUniformOrientationsHelp);
   cmd->add_flag("--no-motion-checks", opts->no_motion_checks,
                 "only the paper's ablation: search without TRANSIT/TRANSFER, plan the motions "
                 "afterwards (Table III)");

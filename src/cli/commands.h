@@ -22,6 +22,11 @@ void addCheck(CLI::App& app, int& status);
 /// checked as plain digits.
 std::string seedError(const std::string& text);
 
+/// Help of --uniform-orientations, a flag of `sast plan` and `sast bench`.
+inline constexpr const char* kUniformOrientationsHelp =
+    "SampleArrangement as in the paper: object orientations uniform over SO(3) (default: each "
+    "object upright as in its start or goal, turned about the vertical; docs/planner.md)";
+
 /// `sast generate FAMILY [--seed N] [-o FILE]`: writes a problem of the paper's Fig. 4.
 void addGenerate(CLI::App& app, int& status);
 /// `sast view PROBLEM [PLAN] -o FILE.html`: the HTML replay.

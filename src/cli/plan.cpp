@@ -27,6 +27,7 @@ struct PlanOptions {
   int threads = SamplerParams{}.threads;
   bool no_simplify = false;
   bool no_motion_checks = false;
+  bool uniform_orientations = false;
 };
 
 int runPlan(const PlanOptions& opts) {
@@ -34,6 +35,7 @@ int runPlan(const PlanOptions& opts) {
   SastParams params;
   params.time_limit = opts.timeout;
   params.sampler.threads = opts.threads;
+  if (opts.uniform_orientations) params.sampler.orientation = SampleOrientation::Uniform;
   params.seed = opts.seed ? *opts.seed : std::random_device{}();
   seedMotionPlanning(params.seed);  // OMPL's process-wide generator, before any OMPL object
   params.motion_checks = !opts.no_motion_checks;
@@ -114,6 +116,7 @@ void addPlan(CLI::App& app, int& status) {
   cmd->add_flag("--no-simplify", opts->no_simplify,
                 "keep the plan as the search found it (default: remove redundant moves, the "
                 "paper's solution simplification)");
+  cmd->add_flag("--uniform-orientations", opts->uniform_orientations, kUniformOrientationsHelp);
   cmd->add_flag("--no-motion-checks", opts->no_motion_checks,
                 "the paper's ablation: search without planning TRANSIT/TRANSFER, plan the "
                 "motions of the found plan afterwards and report whether they are feasible");

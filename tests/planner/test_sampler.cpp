@@ -34,6 +34,43 @@ TEST(SampleArrangement, ReturnsValidArrangementsInsideTheWorkspace) {
   EXPECT_EQ(found, 5);
 }
 
+// The world's vertical seen from an object with pose `p`.
+Eigen::Vector3d upInObject(const Pose& p) {
+  return p.linear().transpose() * Eigen::Vector3d::UnitZ();
+}
+
+TEST(SamplePose, UprightKeepsAFaceUpThatTheProblemShows) {
+  // rotate: every cube is turned 45 degrees about the vertical in start and goal.
+  const Problem problem = generate("rotate", 3);
+  std::mt19937_64 rng(7);
+  double largest_yaw_change = 0;
+  for (int k = 0; k < 200; ++k) {
+    const int o = k % 6;
+    const std::size_t i = static_cast<std::size_t>(o);
+    const Pose p = samplePose(problem, o, SampleOrientation::Upright, rng);
+    const Eigen::Vector3d up = upInObject(p);
+    EXPECT_TRUE(up.isApprox(upInObject(problem.start()[i]), 1e-12) ||
+                up.isApprox(upInObject(problem.goal()[i]), 1e-12))
+        << "sample " << k;
+    const Eigen::Vector3d x = p.linear().col(0), x0 = problem.start()[i].linear().col(0);
+    largest_yaw_change = std::max(largest_yaw_change, std::acos(std::clamp(x.dot(x0), -1.0, 1.0)));
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_GE(p.translation()[a], problem.workspace().min[a]);
+      EXPECT_LE(p.translation()[a], problem.workspace().max[a]);
+    }
+  }
+  EXPECT_GT(largest_yaw_change, 2.5) << "yaw is drawn over the whole circle";
+}
+
+TEST(SamplePose, UniformTurnsObjectsOverSo3) {
+  const Problem problem = generate("reverse", 1);
+  std::mt19937_64 rng(7);
+  int upright = 0;
+  for (int k = 0; k < 200; ++k)
+    upright += upInObject(samplePose(problem, 0, SampleOrientation::Uniform, rng)).z() > 0.99;
+  EXPECT_LT(upright, 20) << "about 1 in 200 uniform rotations is within 8 degrees of upright";
+}
+
 std::vector<Arrangement> firstSamples(const Problem& problem, const SamplerParams& params,
                                       std::uint64_t seed, int n) {
   ArrangementSampler sampler(problem, params, seed);

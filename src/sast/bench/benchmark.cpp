@@ -82,9 +82,11 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
   e.timeout = params_.timeout;
   e.trials = params_.trials;
   e.threads = params_.threads;
-  e.parameters = {{"threads INTEGER", std::to_string(params_.threads)},
-                  {"simplify BOOLEAN", boolean(params_.simplify)},
-                  {"first seed INTEGER", std::to_string(params_.seed)}};
+  e.parameters = {
+      {"threads INTEGER", std::to_string(params_.threads)},
+      {"simplify BOOLEAN", boolean(params_.simplify)},
+      {"uniform orientations BOOLEAN", boolean(params_.orientation == SampleOrientation::Uniform)},
+      {"first seed INTEGER", std::to_string(params_.seed)}};
 
   std::vector<bool> variants;  // motion checks
   if (params_.motion_checks) variants.push_back(true);
@@ -98,12 +100,14 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
       p.name = "SAST " + in.column + (checks ? "" : " w/o motion checks");
       p.column = in.column;
       p.motion_checks = checks;
-      p.settings = {{"motion_checks", boolean(checks)},
-                    {"move_attempts", std::to_string(defaults.move_attempts)},
-                    {"transit_timeout", fmt::format("{}", defaults.motion.transit_timeout)},
-                    {"transfer_timeout", fmt::format("{}", defaults.motion.transfer_timeout)},
-                    {"threads", std::to_string(params_.threads)},
-                    {"simplify", boolean(params_.simplify)}};
+      p.settings = {
+          {"motion_checks", boolean(checks)},
+          {"move_attempts", std::to_string(defaults.move_attempts)},
+          {"transit_timeout", fmt::format("{}", defaults.motion.transit_timeout)},
+          {"transfer_timeout", fmt::format("{}", defaults.motion.transfer_timeout)},
+          {"threads", std::to_string(params_.threads)},
+          {"simplify", boolean(params_.simplify)},
+          {"uniform_orientations", boolean(params_.orientation == SampleOrientation::Uniform)}};
       e.planners.push_back(std::move(p));
     }
   }
@@ -138,6 +142,7 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
         SastParams params;
         params.time_limit = params_.timeout;
         params.sampler.threads = params_.threads;
+        params.sampler.orientation = params_.orientation;
         params.seed = seed;
         params.motion_checks = checks;
         Sast sast(problem, params);

@@ -27,6 +27,8 @@ struct BenchParams {
   /// the ablation is all that runs anyway).
   bool ablation = false;
   bool simplify = true;  ///< false (--no-simplify): leave solved plans as found
+  /// --uniform-orientations: SampleOrientation::Uniform (the paper's) instead of the default
+  SampleOrientation orientation = SamplerParams{}.orientation;
 };
 
 /// Where a benchmark is.

@@ -25,12 +25,26 @@ Pose uniformPose(const Workspace& workspace, std::mt19937_64& rng) {
   return poseFromXyzQuat(xyz, q);
 }
 
+Pose samplePose(const Problem& problem, int o, SampleOrientation orientation,
+                std::mt19937_64& rng) {
+  Pose pose = uniformPose(problem.workspace(), rng);
+  if (orientation == SampleOrientation::Uniform) return pose;
+  const std::size_t i = static_cast<std::size_t>(o);
+  const Pose& reference =
+      std::bernoulli_distribution(0.5)(rng) ? problem.start()[i] : problem.goal()[i];
+  const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+  pose.linear() =
+      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * reference.linear();
+  return pose;
+}
+
 std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rng,
                                              const SamplerParams& params,
                                              const std::function<bool()>& stop) {
   const Problem& problem = sim.problem();
   Arrangement a(problem.objects().size());
-  for (Pose& pose : a) pose = uniformPose(problem.workspace(), rng);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    a[i] = samplePose(problem, static_cast<int>(i), params.orientation, rng);
   CollisionReport report;
   int redraws = 0;
   while (!sim.collisionFree(a, &report)) {
@@ -38,7 +52,7 @@ std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rn
     const int ia = problem.objectIndex(report.a), ib = problem.objectIndex(report.b);
     int redraw = ia >= 0 ? ia : ib;
     if (ia >= 0 && ib >= 0 && std::bernoulli_distribution(0.5)(rng)) redraw = ib;
-    a[redraw] = uniformPose(problem.workspace(), rng);
+    a[static_cast<std::size_t>(redraw)] = samplePose(problem, redraw, params.orientation, rng);
   }
   return sim.settle(a, params.settle_time, stop);
 }
