@@ -11,7 +11,10 @@ namespace {
 
 const std::string kData = std::string(SAST_TEST_DATA) + "/planner/";
 
+/// Also seeds OMPL's process-wide generator (CTest runs each test in its own process), so that a
+/// run repeats the same search unless a time limit cuts it differently.
 SastParams testParams(std::uint64_t seed, double time_limit) {
+  seedMotionPlanning(seed);
   SastParams params;
   params.seed = seed;
   params.time_limit = time_limit;
