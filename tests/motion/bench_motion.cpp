@@ -17,6 +17,23 @@ std::vector<Pose> sixCubes() {
           cubeAt(0.45, -0.2), cubeAt(0.45, 0.2),   cubeAt(0.65, 0.15)};
 }
 
+// Times `query` (one motion-planning query) in the benchmark loop; the counters give its state
+// checks, failures and waypoints per query.
+template <typename Query>
+void timeQueries(benchmark::State& state, MotionPlanner& planner, Query query) {
+  const std::size_t checks = planner.scene().checks();
+  std::size_t failures = 0, waypoints = 0;
+  for (auto _ : state) {
+    const std::optional<JointPath> path = query();
+    failures += !path;
+    waypoints += path ? path->size() : 0;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["checks"] = static_cast<double>(planner.scene().checks() - checks) / n;
+  state.counters["failures"] = static_cast<double>(failures) / n;
+  state.counters["waypoints"] = static_cast<double>(waypoints) / n;
+}
+
 // From the hand pose `from_tcp` (nullopt: the ready configuration) to `to_tcp`, timing transit()
 // alone.
 void transit(benchmark::State& state, const std::optional<Pose>& from_tcp, const Pose& to_tcp) {
@@ -31,17 +48,7 @@ void transit(benchmark::State& state, const std::optional<Pose>& from_tcp, const
     state.SkipWithError("no valid IK for the query");
     return;
   }
-  const std::size_t checks = planner.scene().checks();
-  std::size_t failures = 0, waypoints = 0;
-  for (auto _ : state) {
-    const auto path = planner.transit(problem.start(), *from, *to);
-    failures += !path;
-    waypoints += path ? path->size() : 0;
-  }
-  const double n = static_cast<double>(state.iterations());
-  state.counters["checks"] = static_cast<double>(planner.scene().checks() - checks) / n;
-  state.counters["failures"] = static_cast<double>(failures) / n;
-  state.counters["waypoints"] = static_cast<double>(waypoints) / n;
+  timeQueries(state, planner, [&] { return planner.transit(problem.start(), *from, *to); });
 }
 
 // The ready configuration to just above the free cube at (0.45, -0.2): the straight segment.
@@ -68,19 +75,10 @@ void pickAndPlace(benchmark::State& state, bool transfer) {
     return;
   }
   const JointVector start = test::startOf(problem);
-  const std::size_t checks = planner.scene().checks();
-  std::size_t failures = 0, waypoints = 0;
-  for (auto _ : state) {
-    const auto path =
-        transfer ? planner.transfer(problem.start(), 3, confs->grasp, confs->pick, confs->place)
-                 : planner.transit(problem.start(), start, confs->pick);
-    failures += !path;
-    waypoints += path ? path->size() : 0;
-  }
-  const double n = static_cast<double>(state.iterations());
-  state.counters["checks"] = static_cast<double>(planner.scene().checks() - checks) / n;
-  state.counters["failures"] = static_cast<double>(failures) / n;
-  state.counters["waypoints"] = static_cast<double>(waypoints) / n;
+  timeQueries(state, planner, [&] {
+    return transfer ? planner.transfer(problem.start(), 3, confs->grasp, confs->pick, confs->place)
+                    : planner.transit(problem.start(), start, confs->pick);
+  });
 }
 
 void BM_TransitToPick(benchmark::State& state) { pickAndPlace(state, false); }
