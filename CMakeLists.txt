@@ -14,6 +14,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# The default build is complete; these switch off the parts that need more than the library's
+# own dependencies (docs/architecture.md).
+option(SAST_WITH_VIEWER "Bundle the HTML replay's viewer (web/: needs Node.js and web/node_modules)" ON)
+option(SAST_BUILD_BENCHMARKS "Build the Google Benchmark programs of bench/" ON)
+option(SAST_BROWSER_TESTS "Test the HTML replay in headless Chromium (needs /usr/bin/chromium)" ON)
+
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -24,23 +30,17 @@ find_package(DART 6.12 REQUIRED COMPONENTS utils-urdf collision-bullet CONFIG)
 find_package(ompl REQUIRED)
 find_package(Threads REQUIRED)
 
-# The library: every module under src/sast adds its sources to this one target.
-add_library(sast)
-add_library(sast::sast ALIAS sast)
-target_include_directories(sast PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${OMPL_INCLUDE_DIRS})
-target_compile_options(sast PRIVATE -Wall -Wextra)
-target_compile_definitions(sast PUBLIC SAST_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sast
-  PUBLIC Eigen3::Eigen dart dart-utils-urdf dart-collision-bullet ${OMPL_LIBRARIES}
-         Threads::Threads
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog)
+# The library: one target per module under src/sast (sast::core, sast::sim, ...), and sast::sast
+# linking them all.
 add_subdirectory(src/sast)
 
 # The thin command-line layer.
 add_subdirectory(src/cli)
 
-# Performance measurements (docs/simulator.md).
-add_subdirectory(bench)
+# Performance measurements (docs/simulator.md, docs/motion.md).
+if(SAST_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

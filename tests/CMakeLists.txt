@@ -1,15 +1,28 @@
 # SPDX-License-Identifier: BSD-3-Clause
 include(GoogleTest)
 
-# sast_test(NAME SOURCES...): one GoogleTest executable, its tests registered with CTest.
+# sast_test(NAME [LABEL fast|e2e] [TIMEOUT S] SOURCES...): one GoogleTest executable, its tests
+# registered with CTest under LABEL (default fast) with a per-test TIMEOUT (default 120 s).
+#   fast: unit and integration tests, `ctest -L fast` for day-to-day work;
+#   e2e:  whole planner runs and the `sast` command on small problems;
+#   browser: the replay in headless Chromium (tests/view).
 function(sast_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(T "" "LABEL;TIMEOUT" "" ${ARGN})
+  if(NOT T_LABEL)
+    set(T_LABEL fast)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE sast::sast GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE
     SAST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     SAST_EXECUTABLE="$<TARGET_FILE:sast_cli>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT})
 endfunction()
 
 # Benchmark logs are checked with OMPL's own parser (Debian package ompl-demos) and sqlite3,
@@ -17,7 +30,6 @@ endfunction()
 find_program(OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics REQUIRED)
 find_program(SQLITE3 sqlite3 REQUIRED)
 function(sast_uses_bench_db name)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     OMPL_BENCHMARK_STATISTICS="${OMPL_BENCHMARK_STATISTICS}" SQLITE3="${SQLITE3}")
 endfunction()
@@ -26,10 +38,12 @@ add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(problems)
 add_subdirectory(robot)
-add_subdirectory(view)
 add_subdirectory(sim)
 add_subdirectory(cli)
 add_subdirectory(validate)
 add_subdirectory(motion)
 add_subdirectory(planner)
 add_subdirectory(bench)
+if(SAST_WITH_VIEWER AND SAST_BROWSER_TESTS)
+  add_subdirectory(view)
+endif()

@@ -11,7 +11,8 @@
 #include "cli/terminal.h"
 #include "sast/bench/benchmark.h"
 #include "sast/core/error.h"
-#include "sast/core/problem_io.h"
+#include "sast/io/file_io.h"
+#include "sast/io/problem_io.h"
 
 namespace sast::cli {
 

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/sim/simulator.h"
 
 namespace sast::cli {

@@ -13,6 +13,7 @@ enum Status : int {
   kInvalid = 1,    ///< a valid file that describes an invalid problem or plan
   kMalformed = 2,  ///< unreadable or malformed input, bad arguments
   kNoPlan = 3,     ///< no plan within the time limit
+  kInternal = 4,   ///< an internal error (a bug): not the user's input
 };
 
 /// `sast check PROBLEM`: are start and goal collision-free and stable?

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/problems/generators.h"
 
 namespace sast::cli {

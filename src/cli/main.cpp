@@ -28,8 +28,9 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return kMalformed;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kMalformed;
+    std::cerr << "internal error: " << e.what()
+              << " (a bug in sast, not in the input: please report it with the command line)\n";
+    return kInternal;
   }
   return status;
 }

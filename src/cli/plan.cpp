@@ -8,9 +8,10 @@
 
 #include "cli/commands.h"
 #include "cli/terminal.h"
-#include "sast/core/problem_io.h"
+#include "sast/core/error.h"
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
 
@@ -31,13 +32,16 @@ struct PlanOptions {
 };
 
 int runPlan(const PlanOptions& opts) {
+  if (!opts.html.empty() && !htmlViewAvailable()) {
+    throw InputError(
+        "--html: this sast was built without the HTML viewer (-DSAST_WITH_VIEWER=OFF)");
+  }
   const Problem problem = loadProblem(opts.problem);
   SastParams params;
   params.time_limit = opts.timeout;
   params.sampler.threads = opts.threads;
   if (opts.uniform_orientations) params.sampler.orientation = SampleOrientation::Uniform;
   params.seed = opts.seed ? *opts.seed : std::random_device{}();
-  seedMotionPlanning(params.seed);  // OMPL's process-wide generator, before any OMPL object
   params.motion_checks = !opts.no_motion_checks;
 
   Sast planner(problem, params);

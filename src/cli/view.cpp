@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "cli/commands.h"
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
 

@@ -1,4 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
-sast_test(test_cli test_check_cli.cpp)
+# The `sast` command, run as a user runs it (tests/support/run_sast.h).
+sast_test(test_cli LABEL e2e TIMEOUT 600 test_check_cli.cpp test_generate_cli.cpp test_plan_cli.cpp
+          test_validate_cli.cpp test_bench_cli.cpp ../support/hand_plan.cpp)
 add_dependencies(test_cli sast_cli)
-target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+sast_uses_bench_db(test_cli)

@@ -3,7 +3,9 @@ sast_test(test_motion test_collision_scene.cpp test_motion_planner.cpp test_stra
           test_urdf_motion.cpp)
 
 # The TRANSIT benchmark: built with the tests, run by hand (not by ctest).
-find_package(benchmark REQUIRED)
-add_executable(bench_motion bench_motion.cpp)
-target_link_libraries(bench_motion PRIVATE sast::sast benchmark::benchmark)
-target_compile_options(bench_motion PRIVATE -Wall -Wextra)
+if(SAST_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_motion bench_motion.cpp)
+  target_link_libraries(bench_motion PRIVATE sast::sast benchmark::benchmark)
+  target_compile_options(bench_motion PRIVATE -Wall -Wextra)
+endif()

@@ -15,9 +15,6 @@ namespace sast::test {
 
 constexpr double kCube = 0.05;
 
-/// OMPL's seed must be set before any OMPL object exists: before main(), once per program.
-inline const bool kOmplSeeded = (seedMotionPlanning(7), true);
-
 /// The defaults with generous time limits: a query that plans in tens of milliseconds must not
 /// fail on a loaded machine (a fixed seed gives the same path whenever RRTConnect finishes).
 inline MotionParams generous() {

@@ -1,7 +1,4 @@
 # SPDX-License-Identifier: BSD-3-Clause
-sast_test(test_planner test_tree.cpp test_sampler.cpp test_sast.cpp)
-sast_test(test_plan_cli test_plan_cli.cpp)
-sast_test(test_simplify test_simplify.cpp ../validate/hand_plan.cpp)
-foreach(t test_planner test_simplify)
-  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-endforeach()
+sast_test(test_planner test_tree.cpp test_sampler.cpp)
+sast_test(test_sast LABEL e2e TIMEOUT 600 test_sast.cpp)
+sast_test(test_simplify LABEL e2e TIMEOUT 600 test_simplify.cpp ../support/hand_plan.cpp)

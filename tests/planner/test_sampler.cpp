@@ -3,7 +3,7 @@
 
 #include <chrono>
 
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/planner/sampler.h"
 #include "sast/problems/generators.h"
 

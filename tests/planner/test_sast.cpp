@@ -2,7 +2,7 @@
 // SAST end to end on small real problems with the Panda: real DART, real OMPL, fixed seeds.
 #include <gtest/gtest.h>
 
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/planner/sast.h"
 #include "sast/validate/validator.h"
 
@@ -11,10 +11,9 @@ namespace {
 
 const std::string kData = std::string(SAST_TEST_DATA) + "/planner/";
 
-/// Also seeds OMPL's process-wide generator (CTest runs each test in its own process), so that a
-/// run repeats the same search unless a time limit cuts it differently.
+/// The same seed repeats the same search (OMPL's generators included) unless a time limit cuts
+/// it differently.
 SastParams testParams(std::uint64_t seed, double time_limit) {
-  seedMotionPlanning(seed);
   SastParams params;
   params.seed = seed;
   params.time_limit = time_limit;

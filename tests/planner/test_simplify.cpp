@@ -5,18 +5,14 @@
 
 #include <utility>
 
-#include "../validate/hand_plan.h"
-#include "sast/core/problem_io.h"
+#include "support/hand_plan.h"
+#include "sast/io/problem_io.h"
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
 #include "sast/validate/validator.h"
 
 namespace sast {
 namespace {
-
-/// OMPL's process-wide seed, set before any test builds a motion planner: a whole-binary run
-/// is reproducible.
-const bool kOmplSeeded = (seedMotionPlanning(1), true);
 
 const Problem& problem() {
   static const Problem p = loadProblem(std::string(SAST_TEST_DATA) + "/simplify/stack_swap.yaml");

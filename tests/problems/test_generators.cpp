@@ -4,7 +4,7 @@
 #include <set>
 
 #include "sast/core/error.h"
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/problems/generators.h"
 
 namespace sast {

@@ -10,7 +10,7 @@
 #include <dart/dynamics/SimpleFrame.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/validate/scene.h"
 
 namespace sast {

@@ -5,8 +5,8 @@
 
 #include <iostream>
 
-#include "hand_plan.h"
-#include "sast/core/problem_io.h"
+#include "support/hand_plan.h"
+#include "sast/io/problem_io.h"
 #include "sast/validate/validator.h"
 
 namespace sast {

@@ -1,12 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
-sast_test(test_html_view test_html_view.cpp)
-target_link_libraries(test_html_view PRIVATE nlohmann_json::nlohmann_json)
-
 # The replay in a real browser: Debian's headless Chromium driven by playwright-core (web/).
 find_program(CHROMIUM_EXECUTABLE chromium PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT CHROMIUM_EXECUTABLE OR NOT EXISTS ${PROJECT_SOURCE_DIR}/web/node_modules/playwright-core)
   message(FATAL_ERROR "the browser tests need /usr/bin/chromium and web/node_modules/playwright-core: "
-                      "run scripts/deps")
+                      "run scripts/deps, or configure with -DSAST_BROWSER_TESTS=OFF")
 endif()
 set(SAST_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 function(sast_browser_test name)
@@ -14,6 +11,7 @@ function(sast_browser_test name)
     COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs
       --sast $<TARGET_FILE:sast_cli> --web ${PROJECT_SOURCE_DIR}/web
       --out ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS browser TIMEOUT 300)
 endfunction()
 sast_browser_test(view_browser_problem --problem ${SAST_TEST_DATA_DIR}/two_cubes.yaml)
 sast_browser_test(view_browser_plan --problem ${SAST_TEST_DATA_DIR}/two_cubes.yaml

@@ -7,7 +7,7 @@
 #include <chrono>
 
 #include "sast/core/error.h"
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
 #include "sast/problems/generators.h"
@@ -121,8 +121,6 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
       variants.size() == 2 ? ", with and without motion checks"
                            : (variants[0] ? ", with motion checks" : ", without motion checks"));
 
-  // OMPL's process-wide generator takes one seed, before any motion planner exists.
-  seedMotionPlanning(params_.seed);
   BenchProgress status;
   status.total = params_.trials * static_cast<int>(e.planners.size());
   auto stopped = [interrupt] { return interrupt != nullptr && interrupt->load(); };

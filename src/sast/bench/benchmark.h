@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "sast/core/problem.h"
-#include "sast/io/bench_log.h"
+#include "sast/bench/bench_log.h"
 #include "sast/planner/sampler.h"
 
 namespace sast {

@@ -1,2 +1,4 @@
 # SPDX-License-Identifier: BSD-3-Clause
-target_sources(sast PRIVATE pose.cpp problem.cpp problem_io.cpp)
+# The data types: Pose, Arrangement, Problem, Plan.
+sast_module(core SOURCES pose.cpp problem.cpp PUBLIC Eigen3::Eigen)
+target_compile_definitions(sast_core PUBLIC SAST_VERSION="${PROJECT_VERSION}")

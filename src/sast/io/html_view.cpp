@@ -6,14 +6,20 @@
 #include <nlohmann/json.hpp>
 
 #include "sast/core/error.h"
-#include "sast/core/problem_io.h"
+#include "sast/io/file_io.h"
 #include "sast/robot/robot.h"
 
 namespace sast {
 namespace detail {
+#ifdef SAST_WITHOUT_VIEWER
+const char kViewerScript[] = "";
+#else
 /// The bundled viewer (web/src + three.js), generated at build time by web/build.mjs.
 extern const char kViewerScript[];
+#endif
 }  // namespace detail
+
+bool htmlViewAvailable() { return detail::kViewerScript[0] != '\0'; }
 
 namespace {
 
@@ -273,6 +279,9 @@ std::string sceneJson(const Problem& problem, const Plan* plan, const HtmlViewPa
 }
 
 std::string htmlView(const Problem& problem, const Plan* plan, const HtmlViewParams& params) {
+  if (!htmlViewAvailable()) {
+    throw InputError("this sast was built without the HTML viewer (-DSAST_WITH_VIEWER=OFF)");
+  }
   // '<' only occurs inside JSON strings, where \u003c is the same character: the data can then
   // never close its <script> element.
   std::string data;

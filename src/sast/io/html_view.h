@@ -6,7 +6,7 @@
 #include <string>
 
 #include "sast/core/problem.h"
-#include "sast/planner/plan.h"
+#include "sast/core/plan.h"
 
 namespace sast {
 
@@ -33,6 +33,10 @@ struct HtmlViewParams {
 /// arrangement count).
 std::string sceneJson(const Problem& problem, const Plan* plan = nullptr,
                       const HtmlViewParams& params = {});
+
+/// False in a build configured with -DSAST_WITH_VIEWER=OFF, where htmlView() and saveHtmlView()
+/// throw InputError: the page needs the viewer script bundled at build time.
+bool htmlViewAvailable();
 
 /// The whole HTML page: sceneJson() and the viewer script, needing no network.
 std::string htmlView(const Problem& problem, const Plan* plan = nullptr,

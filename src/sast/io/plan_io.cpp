@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "sast/core/error.h"
-#include "sast/core/problem_io.h"
+#include "sast/io/file_io.h"
 
 namespace sast {
 namespace {

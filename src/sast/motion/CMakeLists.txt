@@ -1,2 +1,5 @@
-#SPDX - License - Identifier : BSD - 3 - Clause
-target_sources(sast PRIVATE collision_scene.cpp motion_planner.cpp)
+# SPDX-License-Identifier: BSD-3-Clause
+# The arm's TRANSIT and TRANSFER motions over OMPL.
+sast_module(motion SOURCES collision_scene.cpp motion_planner.cpp DEPENDS core robot
+            PUBLIC ${OMPL_LIBRARIES} Threads::Threads)
+target_include_directories(sast_motion SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})

@@ -23,6 +23,7 @@
 #include <unordered_set>
 
 #include "sast/core/error.h"
+#include "sast/core/quiet.h"
 
 namespace sast {
 namespace {
@@ -34,12 +35,9 @@ using dart::dynamics::SimpleFrame;
 // FCL's primitive mode (exact boxes, spheres, cylinders instead of their meshes) logs a warning
 // on std::cerr when chosen; it is the mode we want, so the warning is swallowed.
 dart::collision::CollisionDetectorPtr makeDetector() {
-  static std::mutex mutex;
   auto detector = dart::collision::FCLCollisionDetector::create();
-  std::lock_guard<std::mutex> lock(mutex);
-  std::streambuf* err = std::cerr.rdbuf(nullptr);
-  detector->setPrimitiveShapeType(dart::collision::FCLCollisionDetector::PRIMITIVE);
-  std::cerr.rdbuf(err);
+  withCerrMuted(
+      [&] { detector->setPrimitiveShapeType(dart::collision::FCLCollisionDetector::PRIMITIVE); });
   return detector;
 }
 

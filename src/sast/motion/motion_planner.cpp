@@ -11,7 +11,6 @@
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -24,6 +23,7 @@
 #include <mutex>
 
 #include "sast/core/error.h"
+#include "sast/core/stopwatch.h"
 
 namespace sast {
 namespace {
@@ -45,6 +45,30 @@ void silenceOmpl() {
   static std::once_flag once;
   std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
 }
+
+// OMPL's RNGs take their seeds from one process-wide generator unless given a local seed; these
+// take theirs from the planner's seed, so that a planner's paths depend on its seed alone.
+// (RRTConnect's nearest-neighbour structure has a generator of its own that cannot be seeded;
+// it only decides the structure's shape, not which neighbour is nearest.)
+std::uint32_t localSeed(std::uint64_t seed, std::uint32_t stream) {
+  const std::uint64_t mixed = (seed ^ (seed >> 32)) * 0x9E3779B97F4A7C15ull + stream;
+  const auto folded = static_cast<std::uint32_t>(mixed ^ (mixed >> 32));
+  return folded == 0 ? 1 : folded;
+}
+
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed) : PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
 
 JointVector toJoints(const ob::State* s, std::size_t dof) {
   const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
@@ -102,14 +126,10 @@ const char* motionStatusName(MotionStatus status) {
       return "StraightInfeasible";
     case MotionStatus::PlannerError:
       return "PlannerError";
+    case MotionStatus::Stopped:
+      return "Stopped";
   }
   return "?";
-}
-
-void seedMotionPlanning(std::uint64_t seed) {
-  silenceOmpl();
-  const auto folded = static_cast<std::uint32_t>(seed ^ (seed >> 32));
-  ompl::RNG::setSeed(folded == 0 ? 1 : folded);
 }
 
 struct MotionPlanner::Impl {
@@ -157,7 +177,7 @@ struct MotionPlanner::Impl {
     Impl* impl;
   };
 
-  Impl(const Problem& p, MotionParams mp)
+  Impl(const Problem& p, MotionParams mp, std::uint64_t seed)
       : problem(p), params(mp), robot(p.robot()), scene(problem, robot, params.held_tolerance) {
     silenceOmpl();
     const auto dof = static_cast<unsigned>(robot.dof());
@@ -166,15 +186,25 @@ struct MotionPlanner::Impl {
     for (unsigned i = 0; i < dof; ++i)
       bounds.setLow(i, robot.lowerLimits()[i]), bounds.setHigh(i, robot.upperLimits()[i]);
     space->setBounds(bounds);
+    space->setStateSamplerAllocator([this](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+      return std::make_shared<SeededSampler>(s, localSeed(this->seed, ++samplers));
+    });
     si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker(std::make_shared<Checker>(si, this));
     si->setMotionValidator(std::make_shared<Validator>(si.get(), this));
     si->setup();
     rrt = std::make_shared<og::RRTConnect>(si);
-    simplifier = std::make_shared<og::PathSimplifier>(si);
+    reseed(seed);
     for (const std::string& name : robot.jointNames())
       dofs.push_back(robot.skeleton()->getJoint(name)->getDof(0)->getIndexInSkeleton());
     for (const Object& o : problem.objects()) grasps.push_back(robot.grasps(o.shape));
+  }
+
+  void reseed(std::uint64_t s) {
+    seed = s;
+    samplers = 0;
+    rrt->clear();  // drops its sampler: the next one comes from the allocator, seeded anew
+    simplifier = std::make_shared<SeededSimplifier>(si, localSeed(seed, 0));
   }
 
   // True when the TCP at q is at one of the grasps of an object of `a`.
@@ -284,8 +314,11 @@ struct MotionPlanner::Impl {
   // and descent, else TRANSIT's retreat and approach at the endpoints that are grasp
   // configurations of `a`), then plan() between them.
   std::optional<JointPath> query(const Arrangement& a, const JointVector& from,
-                                 const JointVector& to, bool lift, MotionFailure* why) {
+                                 const JointVector& to, bool lift, MotionFailure* why,
+                                 const ob::PlannerTerminationCondition& stop) {
+    const Stopwatch watch(motion_time);
     ++plans;
+    if (stop) return fail(why, MotionStatus::Stopped, "stopped before the query");
     for (const JointVector* q : {&from, &to})
       if (q->size() != static_cast<Eigen::Index>(robot.dof()))
         throw InputError("motion query: configuration has " + std::to_string(q->size()) +
@@ -329,7 +362,7 @@ struct MotionPlanner::Impl {
            "before the descent the held object collides: " + pair);
     else
       middle = plan(head->back(), tail->back(),
-                    lift ? params.transfer_timeout : params.transit_timeout, why);
+                    lift ? params.transfer_timeout : params.transit_timeout, why, stop);
     scene.setHeldAllowance(true);
     if (!middle) return std::nullopt;
     return joined(joined(std::move(*head), *middle), reversed(std::move(*tail)));
@@ -361,7 +394,7 @@ struct MotionPlanner::Impl {
   // RRTConnect from `from` to `to` (both valid) in the current scene: tries the straight
   // segment first, then plans, shortcuts, densifies and re-checks the result.
   std::optional<JointPath> plan(const JointVector& from, const JointVector& to, double timeout,
-                                MotionFailure* why) {
+                                MotionFailure* why, const ob::PlannerTerminationCondition& stop) {
     JointPath direct = densify({from, to});
     if (pathValid(direct, nullptr)) return direct;
 
@@ -375,7 +408,10 @@ struct MotionPlanner::Impl {
       rrt->clear();
       rrt->setProblemDefinition(pdef);
       if (!rrt->isSetup()) rrt->setup();
-      rrt->solve(ob::timedPlannerTerminationCondition(timeout));
+      rrt->solve(
+          ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(timeout), stop));
+      if (!pdef->hasExactSolution() && stop)
+        return fail(why, MotionStatus::Stopped, "stopped while RRTConnect was planning");
       if (!pdef->hasExactSolution())
         return fail(why, MotionStatus::Timeout,
                     "RRTConnect found no path in " + std::to_string(timeout) + " s");
@@ -407,11 +443,15 @@ struct MotionPlanner::Impl {
   std::shared_ptr<og::PathSimplifier> simplifier;
   std::vector<std::size_t> dofs;          // skeleton DOF index of each arm joint
   std::vector<std::vector<Pose>> grasps;  // Robot::grasps of each object
+  std::uint64_t seed = 1;
+  std::uint32_t samplers = 0;  // samplers allocated since the last reseed
   std::size_t plans = 0;
+  double motion_time = 0;  // s in query()
+  double grasp_time = 0;   // s in sampleGraspConfs()
 };
 
-MotionPlanner::MotionPlanner(const Problem& problem, MotionParams params)
-    : impl_(std::make_unique<Impl>(problem, params)) {}
+MotionPlanner::MotionPlanner(const Problem& problem, MotionParams params, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>(problem, params, seed)) {}
 
 MotionPlanner::~MotionPlanner() = default;
 
@@ -419,25 +459,38 @@ Robot& MotionPlanner::robot() { return impl_->robot; }
 CollisionScene& MotionPlanner::scene() { return impl_->scene; }
 const MotionParams& MotionPlanner::params() const { return impl_->params; }
 std::size_t MotionPlanner::motionPlans() const { return impl_->plans; }
+double MotionPlanner::motionTime() const { return impl_->motion_time; }
+double MotionPlanner::graspTime() const { return impl_->grasp_time; }
+
+void MotionPlanner::reseed(std::uint64_t seed) { impl_->reseed(seed); }
+
+const ob::PlannerTerminationCondition& MotionPlanner::neverStop() {
+  static const ob::PlannerTerminationCondition never = ob::plannerNonTerminatingCondition();
+  return never;
+}
 
 std::optional<JointPath> MotionPlanner::transit(const Arrangement& a, const JointVector& from,
-                                                const JointVector& to, MotionFailure* why) {
+                                                const JointVector& to, MotionFailure* why,
+                                                const ob::PlannerTerminationCondition& stop) {
   impl_->scene.setArrangement(a);
   impl_->scene.setHeld(-1);
-  return impl_->query(a, from, to, false, why);
+  return impl_->query(a, from, to, false, why, stop);
 }
 
 std::optional<JointPath> MotionPlanner::transfer(const Arrangement& a, int o, const Pose& grasp,
                                                  const JointVector& from, const JointVector& to,
-                                                 MotionFailure* why) {
+                                                 MotionFailure* why,
+                                                 const ob::PlannerTerminationCondition& stop) {
   impl_->scene.setArrangement(a);
   impl_->scene.setHeld(o, grasp);
-  return impl_->query(a, from, to, true, why);
+  return impl_->query(a, from, to, true, why, stop);
 }
 
 std::optional<GraspConfs> MotionPlanner::sampleGraspConfs(const Arrangement& cur, int o,
                                                           const Pose& target, std::mt19937_64& rng,
-                                                          MotionFailure* why) {
+                                                          MotionFailure* why,
+                                                          const ob::PlannerTerminationCondition& stop) {
+  const Stopwatch watch(impl_->grasp_time);
   CollisionScene& scene = impl_->scene;
   Robot& robot = impl_->robot;
   scene.setArrangement(cur);
@@ -454,6 +507,7 @@ std::optional<GraspConfs> MotionPlanner::sampleGraspConfs(const Arrangement& cur
   std::uniform_int_distribution<std::size_t> pick_grasp(0, grasps.size() - 1);
   const int solutions = impl_->params.ik_solutions;
   for (int attempt = 0; attempt < impl_->params.grasp_attempts; ++attempt) {
+    if (stop) return fail(why, MotionStatus::Stopped, "stopped while sampling grasps of " + name);
     const Pose& grasp = grasps[pick_grasp(rng)];
     scene.setHeld(o, grasp);
     std::optional<JointVector> pick;

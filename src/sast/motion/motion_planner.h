@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <ompl/base/PlannerTerminationCondition.h>
+
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -63,6 +65,7 @@ enum class MotionStatus {
   /// or collides (the reason says which)
   StraightInfeasible,
   PlannerError,  ///< OMPL or DART failed (should not happen; the reason says what)
+  Stopped,       ///< the caller's termination condition held
 };
 
 /// Name of a status, as in the enum ("GoalInCollision").
@@ -74,16 +77,17 @@ struct MotionFailure {
   std::string reason;
 };
 
-/// Seeds OMPL's process-wide seed generator: with one planning thread, the same seed gives the
-/// same paths. Call once, before any OMPL object (MotionPlanner included) is constructed.
-void seedMotionPlanning(std::uint64_t seed);
-
 /// TRANSIT / TRANSFER (Definitions 3-4 of the paper) over OMPL RRTConnect in the arm's joint
 /// space, and SampleGraspConfs (Algorithm 3). One instance per thread, never shared.
+///
+/// Every query takes a termination condition `stop` (the caller's deadline or Ctrl-C): it ends
+/// the query with MotionStatus::Stopped, besides the query's own timeout.
 class MotionPlanner {
  public:
-  /// Builds the robot (throws InputError for a bad robot) and the collision scene.
-  explicit MotionPlanner(const Problem& problem, MotionParams params = {});
+  /// Builds the robot (throws InputError for a bad robot) and the collision scene. `seed` seeds
+  /// every random generator OMPL uses here (RRTConnect's sampler, the shortcutting): the same
+  /// seed and the same queries give the same paths, whatever else the process planned before.
+  explicit MotionPlanner(const Problem& problem, MotionParams params = {}, std::uint64_t seed = 1);
   ~MotionPlanner();
   MotionPlanner(const MotionPlanner&) = delete;
   MotionPlanner& operator=(const MotionPlanner&) = delete;
@@ -97,22 +101,37 @@ class MotionPlanner {
   /// One grasp of object `o`, an IK solution grasping o at cur[o] (robot + o vs cur \ o) and one
   /// at `target` (robot + o at target vs cur \ o), both collision-free; of the place solutions,
   /// the one nearest the pick. nullopt (and `why`) when none is found in grasp_attempts grasps.
-  std::optional<GraspConfs> sampleGraspConfs(const Arrangement& cur, int o, const Pose& target,
-                                             std::mt19937_64& rng, MotionFailure* why = nullptr);
+  std::optional<GraspConfs> sampleGraspConfs(
+      const Arrangement& cur, int o, const Pose& target, std::mt19937_64& rng,
+      MotionFailure* why = nullptr,
+      const ompl::base::PlannerTerminationCondition& stop = neverStop());
   /// TRANSIT(a, from, to): empty hand, collision-free w.r.t. all objects of a and obstacles.
   /// An endpoint whose TCP is at a grasp (Robot::grasps) of an object of `a` is a grasp
   /// configuration: the path leaves `from` by a straight retreat, and reaches `to` by a straight
   /// approach, of approach_distance along the TCP's approach axis (docs/motion.md).
-  std::optional<JointPath> transit(const Arrangement& a, const JointVector& from,
-                                   const JointVector& to, MotionFailure* why = nullptr);
+  std::optional<JointPath> transit(
+      const Arrangement& a, const JointVector& from, const JointVector& to,
+      MotionFailure* why = nullptr,
+      const ompl::base::PlannerTerminationCondition& stop = neverStop());
   /// TRANSFER(a, o, from, to): holding o with `grasp`, collision-free w.r.t. a \ o and obstacles.
   /// The path starts with a straight lift of lift_distance (world +z) and ends with the straight
   /// descent onto `to`.
-  std::optional<JointPath> transfer(const Arrangement& a, int o, const Pose& grasp,
-                                    const JointVector& from, const JointVector& to,
-                                    MotionFailure* why = nullptr);
+  std::optional<JointPath> transfer(
+      const Arrangement& a, int o, const Pose& grasp, const JointVector& from,
+      const JointVector& to, MotionFailure* why = nullptr,
+      const ompl::base::PlannerTerminationCondition& stop = neverStop());
   /// TRANSIT and TRANSFER queries so far.
   std::size_t motionPlans() const;
+  /// s of wall clock spent in TRANSIT and TRANSFER queries so far.
+  double motionTime() const;
+  /// s of wall clock spent in sampleGraspConfs() so far.
+  double graspTime() const;
+
+  /// Seeds the planner's random generators anew, as the constructor does.
+  void reseed(std::uint64_t seed);
+
+  /// The condition that never holds: queries end on their own timeouts only.
+  static const ompl::base::PlannerTerminationCondition& neverStop();
 
  private:
   struct Impl;

@@ -83,7 +83,7 @@ class ArrangementSampler {
  private:
   void run(int index, std::uint64_t seed);
 
-  const Problem& problem_;
+  const Problem problem_;
   SamplerParams params_;
   mutable std::mutex mutex_;
   std::condition_variable ready_;  ///< a sample was queued

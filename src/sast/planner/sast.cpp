@@ -7,24 +7,13 @@
 #include <chrono>
 #include <numeric>
 
+#include "sast/core/stopwatch.h"
+
 namespace sast {
 
 namespace {
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-/// Adds the wall time of its scope to `total`.
-class Stopwatch {
- public:
-  explicit Stopwatch(double& total) : total_(total), begin_(now()) {}
-  ~Stopwatch() { total_ += now() - begin_; }
-
- private:
-  double& total_;
-  double begin_;
-};
+double now() { return monotonicSeconds(); }
 
 JointPath reversed(JointPath path) {
   std::reverse(path.begin(), path.end());
@@ -32,16 +21,6 @@ JointPath reversed(JointPath path) {
 }
 
 }  // namespace
-
-/// The edge Connect found from vertex `from` of `tree` (T_b) to vertex `target` of the other
-/// tree (α'), and the TRANSIT in α' from q' to PrecedingConf(α') that joins the two trees.
-struct Sast::Connection {
-  const ArrangementTree* tree = nullptr;
-  int from = -1;
-  int target = -1;
-  TreeEdge edge;
-  JointPath link;  ///< empty when α' has no PrecedingConf or motions are not checked
-};
 
 const char* statusName(SastStatus status) {
   switch (status) {
@@ -74,8 +53,8 @@ std::string profileSummary(const SastProfile& p) {
 Sast::Sast(const Problem& problem, SastParams params)
     : problem_(problem),
       params_(std::move(params)),
-      sim_(problem),
-      motion_(problem, params_.motion),
+      sim_(problem_),
+      motion_(problem_, params_.motion, params_.seed),
       rng_(makeRng(params_.seed, 0)) {}
 
 Sast::~Sast() = default;
@@ -105,135 +84,146 @@ void Sast::reportProgress() {
 // Both are the simulator's incremental checks: α_cur is stable (every vertex is), and the second
 // runs only once Stable(α_next \ o) holds.
 bool Sast::stableMove(ArrangementTree& tree, int cur, int o, const Arrangement& next) {
-  Stopwatch watch(profile_.stability);
   signed char& memo = tree[cur].stable_without[static_cast<std::size_t>(o)];
   if (memo < 0) memo = sim_.stableWithoutGivenStable(tree[cur].arrangement, o) ? 1 : 0;
   return memo == 1 && sim_.stableGivenStableWithout(next, o);
 }
 
-// Algorithm 3. `other` and `target_vertex` are set for connectTarget = true: `target` is then
-// the arrangement of vertex `target_vertex` of the other tree.
+// Algorithm 3: grows `tree` from vertex `from` towards `target` (α'), moving one object after
+// the other in a random order; with a ConnectTarget, `target` is the arrangement of its vertex
+// α' and the move that reaches it joins the two trees instead of adding a vertex.
 Sast::ExtendResult Sast::extend(ArrangementTree& tree, int from, const Arrangement& target,
-                                const ArrangementTree* other, int target_vertex) {
+                                const std::optional<ConnectTarget>& connect_target) {
   ++profile_.extends;
-  // RandomObjectOrder
-  std::vector<int> order(problem_.objects().size());
+  std::vector<int> order(problem_.objects().size());  // o_1, ..., o_k <- RandomObjectOrder()
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), rng_);
 
-  int cur = from;  // α_cur, always a vertex of `tree`
+  int cur = from;  // α_cur <- Copy(α): always a vertex of `tree`
   for (const int o : order) {
     if (*ptc_) break;
     const std::size_t io = static_cast<std::size_t>(o);
     // An object already at its target pose needs no move (the paper would add a null move,
     // which its simplification's third case removes again).
     if (approxEqual(tree[cur].arrangement[io], target[io], 0.0)) continue;
-    ++profile_.moves;
-    // α_next = α_cur with o at α'[o]
-    Arrangement next = tree[cur].arrangement;
+    Arrangement next = tree[cur].arrangement;  // α_next <- (α_cur[o_i] <- α'[o_i])
     next[io] = target[io];
-    const bool reaches_target = approxEqual(next, target, 0.0);
-    const bool connecting = other != nullptr && reaches_target;
+    const bool connecting = connect_target && approxEqual(next, target, 0.0);
+    const std::optional<JointVector> q_next =  // PrecedingConf(α')
+        connecting ? connect_target->tree.precedingConf(connect_target->vertex) : std::nullopt;
 
-    // CollisionFree(α_next)
-    {
-      Stopwatch watch(profile_.collision);
-      if (!sim_.collisionFree(next)) {
-        ++profile_.collisions;
-        continue;
-      }
+    Move move = moveObject(tree, cur, o, next, q_next);
+    count(move.outcome);
+    if (move.outcome != MoveOutcome::Edge) continue;
+    if (connecting) {  // AddEdge(α_cur, α', (q_i, o_i, q'_i)); return α'
+      return {ExtendStatus::Reached, cur,
+              Connection{&tree, cur, connect_target->vertex, std::move(move.edge),
+                         std::move(move.link)}};
     }
-    const std::optional<JointVector> q_prev = tree.precedingConf(cur);  // PrecedingConf(α_cur)
-    const std::optional<JointVector> q_next =
-        connecting ? other->precedingConf(target_vertex) : std::nullopt;  // PrecedingConf(α')
-    std::optional<TreeEdge> edge;
-    JointPath link;
-    bool stable = false;
-    for (int attempt = 0; attempt < params_.move_attempts && !edge && !*ptc_; ++attempt) {
-      // SampleGraspConfs: before the stability checks, which cost far more.
-      std::optional<GraspConfs> confs;
-      MotionFailure why;
-      {
-        Stopwatch watch(profile_.grasps);
-        confs = motion_.sampleGraspConfs(tree[cur].arrangement, o, target[io], rng_, &why);
-      }
-      if (!confs) {
-        ++profile_.no_grasp;
-        if (why.status == MotionStatus::Unreachable) ++profile_.no_ik;
-        continue;
-      }
-      if (*ptc_) break;
-      if (!stable) {
-        if (!stableMove(tree, cur, o, next)) {
-          ++profile_.unstable;
-          break;
-        }
-        stable = true;
-      }
-      TreeEdge e{o, confs->grasp, confs->pick, confs->place, {}, {}};
-      if (params_.motion_checks &&
-          !planEdgeMotions(tree[cur].arrangement, next, q_prev, q_next, e, link)) {
-        if (*ptc_) break;
-        ++profile_.no_motion;
-        continue;
-      }
-      edge = std::move(e);
-    }
-    if (!edge) continue;
-    ++profile_.edges;
-
-    if (connecting) {
-      // The edge joins α_cur to the other tree's α'.
-      connection_ = std::make_unique<Connection>(
-          Connection{&tree, cur, target_vertex, std::move(*edge), std::move(link)});
-      return {cur, true};
-    }
-    cur = tree.add(std::move(next), cur, std::move(*edge));
+    cur = tree.add(std::move(next), cur, std::move(move.edge));  // AddVertex, AddEdge, α_cur
     reportProgress();
   }
-  return {cur, false};
+  return {cur == from ? ExtendStatus::Trapped : ExtendStatus::Advanced, cur, std::nullopt};
+}
+
+// Algorithm 3, lines 5-12 (and 14 when connecting, q_next set) for object o: SampleGraspConfs,
+// CollisionFree(α_next), Stable(α_cur \ o) and Stable(α_next \ o), TRANSIT and TRANSFER, up to
+// move_attempts rounds of grasps and motions. Deviation from the paper's order: CollisionFree
+// first and SampleGraspConfs before the stability checks, cheapest first (docs/planner.md).
+Sast::Move Sast::moveObject(ArrangementTree& tree, int cur, int o, const Arrangement& next,
+                            const std::optional<JointVector>& q_next) {
+  const Arrangement& current = tree[cur].arrangement;
+  if (!sim_.collisionFree(next)) return {MoveOutcome::Collides, {}, {}};
+  const std::optional<JointVector> q_prev = tree.precedingConf(cur);  // PrecedingConf(α_cur)
+  MoveOutcome failure = MoveOutcome::Stopped;
+  bool stable = false;
+  for (int attempt = 0; attempt < params_.move_attempts && !*ptc_; ++attempt) {
+    MotionFailure why;
+    const std::optional<GraspConfs> confs = motion_.sampleGraspConfs(
+        current, o, next[static_cast<std::size_t>(o)], rng_, &why, *ptc_);
+    if (!confs) {
+      if (why.status == MotionStatus::Stopped) break;
+      failure = why.status == MotionStatus::Unreachable ? MoveOutcome::NoIk : MoveOutcome::NoGrasp;
+      continue;
+    }
+    if (!stable && !stableMove(tree, cur, o, next)) return {MoveOutcome::Unstable, {}, {}};
+    stable = true;
+    Move move{MoveOutcome::Edge, {o, confs->grasp, confs->pick, confs->place, {}, {}}, {}};
+    if (!params_.motion_checks ||
+        planEdgeMotions(current, next, q_prev, q_next, move.edge, move.link)) {
+      return move;
+    }
+    if (*ptc_) break;
+    failure = MoveOutcome::NoMotion;
+  }
+  return {*ptc_ ? MoveOutcome::Stopped : failure, {}, {}};
+}
+
+void Sast::count(MoveOutcome outcome) {
+  ++profile_.moves;
+  switch (outcome) {
+    case MoveOutcome::Edge:
+      ++profile_.edges;
+      break;
+    case MoveOutcome::Collides:
+      ++profile_.collisions;
+      break;
+    case MoveOutcome::Unstable:
+      ++profile_.unstable;
+      break;
+    case MoveOutcome::NoIk:
+      ++profile_.no_ik;
+      ++profile_.no_grasp;
+      break;
+    case MoveOutcome::NoGrasp:
+      ++profile_.no_grasp;
+      break;
+    case MoveOutcome::NoMotion:
+      ++profile_.no_motion;
+      break;
+    case MoveOutcome::Stopped:
+      break;
+  }
 }
 
 // Alg. 3 lines 10-11 and 14-15: TRANSIT(α_cur, q'_prev, q) and TRANSFER(α_cur, o, q, q',
-// α_next) into `e`; when connecting, TRANSIT(α_next, q', q'_next) into `link`. false also when
-// the termination condition holds before a query: none is started after the deadline.
+// α_next) into `e`; when connecting, TRANSIT(α_next, q', q'_next) into `link`. Each query ends
+// early when the run's termination condition holds.
 bool Sast::planEdgeMotions(const Arrangement& cur, const Arrangement& next,
                            const std::optional<JointVector>& q_prev,
                            const std::optional<JointVector>& q_next, TreeEdge& e, JointPath& link) {
-  Stopwatch watch(profile_.motion);
   if (q_prev) {
-    if (*ptc_) return false;
-    std::optional<JointPath> transit = motion_.transit(cur, *q_prev, e.pick);
+    std::optional<JointPath> transit = motion_.transit(cur, *q_prev, e.pick, nullptr, *ptc_);
     if (!transit) return false;
     e.transit = std::move(*transit);
   }
-  if (*ptc_) return false;
-  std::optional<JointPath> transfer = motion_.transfer(cur, e.object, e.grasp, e.pick, e.place);
+  std::optional<JointPath> transfer =
+      motion_.transfer(cur, e.object, e.grasp, e.pick, e.place, nullptr, *ptc_);
   if (!transfer) return false;
   e.transfer = std::move(*transfer);
   if (q_next) {
-    if (*ptc_) return false;
-    std::optional<JointPath> joined = motion_.transit(next, e.place, *q_next);
+    std::optional<JointPath> joined = motion_.transit(next, e.place, *q_next, nullptr, *ptc_);
     if (!joined) return false;
     link = std::move(*joined);
   }
   return true;
 }
 
-// Algorithm 2: extend `tree` towards vertex `target_vertex` of `other` until it is reached or
-// an extension makes no progress.
-bool Sast::connect(ArrangementTree& tree, const ArrangementTree& other, int target_vertex) {
+// Algorithm 2: extend `tree` towards vertex `target_vertex` of `other` until it is reached (the
+// joining edge) or an extension makes no progress (nullopt).
+std::optional<Sast::Connection> Sast::connect(ArrangementTree& tree, const ArrangementTree& other,
+                                              int target_vertex) {
   const Arrangement& target = other[target_vertex].arrangement;
   for (;;) {
-    if (*ptc_) return false;
+    if (*ptc_) return std::nullopt;
     int nearest;
     {
       Stopwatch watch(profile_.nearest);
       nearest = tree.nearest(target);
     }
-    const ExtendResult next = extend(tree, nearest, target, &other, target_vertex);
-    if (next.reached) return true;
-    if (next.vertex == nearest) return false;
+    ExtendResult next = extend(tree, nearest, target, ConnectTarget{other, target_vertex});
+    if (next.status == ExtendStatus::Reached) return std::move(next.connection);
+    if (next.status == ExtendStatus::Trapped) return std::nullopt;
   }
 }
 
@@ -243,8 +233,7 @@ bool Sast::connect(ArrangementTree& tree, const ArrangementTree& other, int targ
 // TRANSIT that leads to it is the one planned when the tree grew from that vertex towards the
 // connection (from q of that child edge to PrecedingConf of the vertex), reversed.
 Plan Sast::path(const ArrangementTree& start_tree, const ArrangementTree& goal_tree,
-                std::vector<StepEnds>& ends) const {
-  const Connection& c = *connection_;
+                const Connection& c, std::vector<StepEnds>& ends) const {
   const bool from_start = c.tree == &start_tree;
   std::vector<int> s = start_tree.pathToRoot(from_start ? c.from : c.target);
   std::reverse(s.begin(), s.end());
@@ -287,7 +276,6 @@ Plan Sast::path(const ArrangementTree& start_tree, const ArrangementTree& goal_t
 // between the grasp configurations the search sampled.
 std::optional<std::string> Sast::planMotions(Plan& plan, const std::vector<StepEnds>& ends,
                                              const JointVector& q_start) {
-  Stopwatch watch(profile_.motion);
   JointVector q = q_start;
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     PlanStep& step = plan.steps[k];
@@ -310,7 +298,8 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
   started_ = now();
   profile_ = {};
   progress_ = std::move(progress);
-  connection_.reset();
+  const double collision_time = sim_.collisionTime(), stability_time = sim_.stabilityTime();
+  const double grasp_time = motion_.graspTime(), motion_time = motion_.motionTime();
 
   SastResult result;
   Plan& plan = result.plan;
@@ -326,6 +315,10 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
     plan.stats.nodes = start_tree_ ? static_cast<int>(start_tree_->size() + goal_tree_->size()) : 0;
     plan.stats.stability_checks = sim_.stabilityChecks();
     plan.stats.motion_plans = motion_.motionPlans();
+    profile_.collision = sim_.collisionTime() - collision_time;
+    profile_.stability = sim_.stabilityTime() - stability_time;
+    profile_.grasps = motion_.graspTime() - grasp_time;
+    profile_.motion = motion_.motionTime() - motion_time;
     result.profile = profile_;
     return result;
   };
@@ -357,7 +350,7 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
   }
 
   // Algorithm 1.
-  bool solved = false;
+  std::optional<Connection> connection;
   {
     ArrangementSampler sampler(problem_, params_.sampler, params_.seed);
     ArrangementTree* a = start_tree_.get();
@@ -376,16 +369,16 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
         Stopwatch watch(profile_.nearest);
         nearest = a->nearest(*rand);
       }
-      const ExtendResult extended = extend(*a, nearest, *rand, nullptr, -1);
-      if (extended.vertex != nearest && connect(*b, *a, extended.vertex)) {
-        solved = true;
-        break;
+      const ExtendResult extended = extend(*a, nearest, *rand, std::nullopt);  // α_new
+      if (extended.status != ExtendStatus::Trapped) {
+        connection = connect(*b, *a, extended.vertex);
+        if (connection) break;  // Connect(T_b, α_new) = α_new
       }
       std::swap(a, b);  // Swap(T_a, T_b)
     }
     profile_.sample_rounds = sampler.rounds();
   }
-  if (!solved) {
+  if (!connection) {
     if (interrupt != nullptr && interrupt->load()) {
       return finish(SastStatus::Interrupted, "interrupted");
     }
@@ -393,7 +386,7 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
                   fmt::format("no plan within the time limit of {} s", params_.time_limit));
   }
   std::vector<StepEnds> ends;
-  plan = path(*start_tree_, *goal_tree_, ends);
+  plan = path(*start_tree_, *goal_tree_, *connection, ends);
   if (!params_.motion_checks) {
     if (std::optional<std::string> why = planMotions(plan, ends, q_start)) {
       return finish(SastStatus::MotionsInfeasible, *why);

@@ -15,7 +15,7 @@
 
 #include "sast/core/problem.h"
 #include "sast/motion/motion_planner.h"
-#include "sast/planner/plan.h"
+#include "sast/core/plan.h"
 #include "sast/planner/sampler.h"
 #include "sast/planner/tree.h"
 #include "sast/sim/simulator.h"
@@ -52,7 +52,10 @@ enum class SastStatus {
 /// The name of a status ("solved", "timeout", ...).
 const char* statusName(SastStatus status);
 
-/// Where the time of a run went (s, wall clock of the planner's thread) and how often.
+/// Where the time of a run went (s, wall clock of the planner's thread) and how the moves fared.
+/// The times of the checks and queries are those the Simulator and the MotionPlanner measure.
+/// Every object move Extend attempts ends in exactly one of collisions, unstable, no_grasp,
+/// no_motion, edges or (when the run is stopped meanwhile) none of them.
 struct SastProfile {
   double sample_wait = 0;         ///< waiting for SampleArrangement
   double nearest = 0;             ///< GetNearest
@@ -66,11 +69,11 @@ struct SastProfile {
   std::size_t moves = 0;          ///< object moves attempted in Extend
   std::size_t collisions = 0;     ///< moves rejected by CollisionFree(α_next)
   std::size_t unstable = 0;       ///< moves rejected by Stable(α_cur \ o) or Stable(α_next)
-  std::size_t no_grasp = 0;       ///< SampleGraspConfs failures
+  std::size_t no_grasp = 0;       ///< moves whose SampleGraspConfs failed
   /// of which no IK solution at the pick or the place pose for any grasp tried (Unreachable);
   /// the others had IK solutions that all collided (GraspInCollision)
   std::size_t no_ik = 0;
-  std::size_t no_motion = 0;  ///< TRANSIT / TRANSFER failures (connecting TRANSIT included)
+  std::size_t no_motion = 0;  ///< moves without TRANSIT / TRANSFER (connecting TRANSIT included)
   std::size_t edges = 0;      ///< moves that became edges
 };
 
@@ -98,7 +101,10 @@ struct SastResult {
 /// from a MotionPlanner; both live on the calling thread, samples come from a thread pool.
 class Sast {
  public:
-  /// Throws InputError when the robot cannot be built from the problem.
+  /// Throws InputError when the robot cannot be built from the problem. Keeps its own copy of
+  /// the problem. Every random generator of the run (the sampler threads', Extend's, OMPL's in
+  /// the motion planner) is seeded from params.seed: with one sampler thread, the same seed
+  /// gives the same search.
   Sast(const Problem& problem, SastParams params = {});
   ~Sast();
   Sast(const Sast&) = delete;
@@ -112,31 +118,62 @@ class Sast {
   SastResult solve(const std::atomic<bool>* interrupt = nullptr, ProgressFn progress = {});
 
  private:
-  struct Connection;
+  /// connectTarget of Algorithm 3: vertex α' of the other tree, to be joined when reached.
+  struct ConnectTarget {
+    const ArrangementTree& tree;
+    int vertex;
+  };
+  /// The edge Extend found from vertex `from` of `tree` to the ConnectTarget's vertex α', and
+  /// the TRANSIT in α' from q' to PrecedingConf(α') that joins the two trees.
+  struct Connection {
+    const ArrangementTree* tree = nullptr;
+    int from = -1;
+    int target = -1;
+    TreeEdge edge;
+    JointPath link;  ///< empty when α' has no PrecedingConf or motions are not checked
+  };
+  /// How Extend ended, as the GrowState of OMPL's RRTConnect.
+  enum class ExtendStatus {
+    Trapped,   ///< no object moved: the last vertex is the one Extend started from
+    Advanced,  ///< at least one edge was added
+    Reached,   ///< the ConnectTarget was joined: `connection` holds the joining edge
+  };
   struct ExtendResult {
-    int vertex;    ///< the last vertex reached in the extended tree
-    bool reached;  ///< connectTarget: the target vertex of the other tree was reached
+    ExtendStatus status;
+    int vertex;  ///< α_cur at the end: the last vertex reached in the extended tree
+    std::optional<Connection> connection;
+  };
+  /// The outcome of moving one object (Algorithm 3, lines 5-12).
+  enum class MoveOutcome { Edge, Collides, Unstable, NoGrasp, NoIk, NoMotion, Stopped };
+  struct Move {
+    MoveOutcome outcome;
+    TreeEdge edge;   ///< outcome == Edge: (q, o, q') with its motions
+    JointPath link;  ///< outcome == Edge and connecting: TRANSIT(α_next, q', q'_next)
   };
 
   std::optional<std::string> invalidity(const Arrangement& a);
   ExtendResult extend(ArrangementTree& tree, int from, const Arrangement& target,
-                      const ArrangementTree* other, int target_vertex);
+                      const std::optional<ConnectTarget>& connect_target);
+  Move moveObject(ArrangementTree& tree, int cur, int o, const Arrangement& next,
+                  const std::optional<JointVector>& q_next);
+  void count(MoveOutcome outcome);
   bool planEdgeMotions(const Arrangement& cur, const Arrangement& next,
                        const std::optional<JointVector>& q_prev,
                        const std::optional<JointVector>& q_next, TreeEdge& e, JointPath& link);
-  bool connect(ArrangementTree& tree, const ArrangementTree& other, int target_vertex);
+  std::optional<Connection> connect(ArrangementTree& tree, const ArrangementTree& other,
+                                    int target_vertex);
   bool stableMove(ArrangementTree& tree, int cur, int o, const Arrangement& next);
   /// The pick and place configurations of a plan step, in the direction of execution.
   struct StepEnds {
     JointVector pick, place;
   };
   Plan path(const ArrangementTree& start_tree, const ArrangementTree& goal_tree,
-            std::vector<StepEnds>& ends) const;
+            const Connection& c, std::vector<StepEnds>& ends) const;
   std::optional<std::string> planMotions(Plan& plan, const std::vector<StepEnds>& ends,
                                          const JointVector& q_start);
   void reportProgress();
 
-  const Problem& problem_;
+  const Problem problem_;
   SastParams params_;
   Simulator sim_;
   MotionPlanner motion_;
@@ -144,7 +181,6 @@ class Sast {
   // State of the current solve() call.
   std::unique_ptr<ompl::base::PlannerTerminationCondition> ptc_;
   std::unique_ptr<ArrangementTree> start_tree_, goal_tree_;
-  std::unique_ptr<Connection> connection_;
   ProgressFn progress_;
   double started_ = 0;
   SastProfile profile_;

@@ -66,8 +66,8 @@ struct PlanSimplifier::Candidate {
 PlanSimplifier::PlanSimplifier(const Problem& problem, SimplifyParams params)
     : problem_(problem),
       params_(std::move(params)),
-      sim_(problem),
-      motion_(problem, params_.motion) {}
+      sim_(problem_),
+      motion_(problem_, params_.motion) {}
 
 // Null moves first, then for each object moved twice in a row (moves i < j, none of it in
 // between): without move i, then without move j. A merged move that ends where it starts goes
@@ -173,6 +173,7 @@ Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyRepo
   const std::size_t checks = sim_.stabilityChecks();
   const std::size_t plans = motion_.motionPlans();
   rng_ = makeRng(seed, kSimplifyStream);
+  motion_.reseed(seed);
   SimplifyReport r;
   auto stop = [&] {
     return (interrupt != nullptr && interrupt->load()) ||

@@ -11,7 +11,7 @@
 
 #include "sast/core/problem.h"
 #include "sast/motion/motion_planner.h"
-#include "sast/planner/plan.h"
+#include "sast/core/plan.h"
 #include "sast/sim/simulator.h"
 
 namespace sast {
@@ -62,7 +62,7 @@ class PlanSimplifier {
   /// `plan` changed to `c`, checked and with its motions planned, or nullopt if invalid.
   std::optional<Plan> realize(const Plan& plan, const Candidate& c);
 
-  const Problem& problem_;
+  const Problem problem_;
   SimplifyParams params_;
   Simulator sim_;
   MotionPlanner motion_;

@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: BSD-3-Clause
-target_sources(sast PRIVATE generators.cpp)
+# Seeded generators of the paper's problem families.
+sast_module(problems SOURCES generators.cpp DEPENDS core)

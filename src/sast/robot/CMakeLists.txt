@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: BSD-3-Clause
-target_sources(sast PRIVATE grasps.cpp panda.cpp robot.cpp)
+# The built-in Panda, URDF arms, kinematics and grasps.
+sast_module(robot SOURCES grasps.cpp panda.cpp robot.cpp DEPENDS core PUBLIC dart dart-utils-urdf)

@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: BSD-3-Clause
-target_sources(sast PRIVATE simulator.cpp)
+# The embedded physics: collision-free and stable arrangements.
+sast_module(sim SOURCES simulator.cpp DEPENDS core PUBLIC dart dart-collision-bullet)

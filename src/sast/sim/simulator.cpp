@@ -26,6 +26,8 @@
 #include <unordered_map>
 
 #include "sast/core/error.h"
+#include "sast/core/quiet.h"
+#include "sast/core/stopwatch.h"
 
 namespace sast {
 
@@ -63,15 +65,8 @@ dc::CollisionDetectorPtr makeDetector(CollisionBackend backend) {
     case CollisionBackend::Auto:  // resolved by the constructor
     case CollisionBackend::Fcl: {
       auto fcl = dc::FCLCollisionDetector::create();
-      {
-        // DART warns on std::cerr that FCL's primitives are incomplete, every time; we chose
-        // them knowingly (docs/simulator.md), so the warning is silenced.
-        static std::mutex cerr_mutex;
-        const std::lock_guard<std::mutex> lock(cerr_mutex);
-        std::streambuf* cerr_buf = std::cerr.rdbuf(nullptr);
-        fcl->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE);
-        std::cerr.rdbuf(cerr_buf);
-      }
+      // FCL's primitives, chosen knowingly (docs/simulator.md): DART's warning is muted.
+      withCerrMuted([&] { fcl->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE); });
       fcl->setContactPointComputationMethod(dc::FCLCollisionDetector::DART);
       return fcl;
     }
@@ -250,6 +245,7 @@ void checkIndex(int o, const Problem& p, const char* check) {
 }  // namespace
 
 bool Simulator::collisionFree(const Arrangement& a, CollisionReport* report) {
+  const Stopwatch watch(collision_time_);
   checkSize(a, problem_);
   World& w = *world_;
   w.place(a);
@@ -344,6 +340,7 @@ std::vector<bool> Simulator::island(const Arrangement& a, int o) const {
 
 bool Simulator::runStability(const Arrangement& a, const std::vector<bool>& simulated,
                              bool accept_at_rest, StabilityReport* report) {
+  const Stopwatch watch(stability_time_);
   ++stability_checks_;
   if (report) *report = StabilityReport{};
   if (std::none_of(simulated.begin(), simulated.end(), [](bool s) { return s; })) return true;

@@ -138,6 +138,10 @@ class Simulator {
   std::size_t stabilityChecks() const { return stability_checks_; }
   /// Number of physics steps all stability checks simulated so far.
   std::size_t stabilitySteps() const { return stability_steps_; }
+  /// s of wall clock spent in collisionFree() so far.
+  double collisionTime() const { return collision_time_; }
+  /// s of wall clock spent in the stability checks so far.
+  double stabilityTime() const { return stability_time_; }
 
  private:
   struct World;
@@ -152,6 +156,8 @@ class Simulator {
   std::unique_ptr<World> world_;
   std::size_t stability_checks_ = 0;
   std::size_t stability_steps_ = 0;
+  double collision_time_ = 0;
+  double stability_time_ = 0;
 };
 
 }  // namespace sast

@@ -1,2 +1,4 @@
 # SPDX-License-Identifier: BSD-3-Clause
-target_sources(sast PRIVATE validator.cpp scene.cpp replay.cpp)
+# The independent plan validator behind `sast validate`.
+sast_module(validate SOURCES validator.cpp scene.cpp replay.cpp DEPENDS core robot sim
+            PRIVATE fmt::fmt)

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "sast/core/problem.h"
-#include "sast/planner/plan.h"
+#include "sast/core/plan.h"
 #include "sast/robot/robot.h"
 #include "sast/validate/validator.h"
 

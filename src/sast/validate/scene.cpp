@@ -20,6 +20,8 @@
 #include <set>
 #include <unordered_map>
 
+#include "sast/core/quiet.h"
+
 namespace sast {
 
 namespace dc = dart::collision;
@@ -45,9 +47,7 @@ std::shared_ptr<dc::FCLCollisionDetector> makeDetector() {
   auto detector = dc::FCLCollisionDetector::create();
   // DART warns on stderr that FCL's primitives are incomplete; those the validator uses (box,
   // sphere, cylinder, mesh) are not, so the warning is kept off the user's terminal.
-  std::streambuf* cerr = std::cerr.rdbuf(nullptr);
-  detector->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE);
-  std::cerr.rdbuf(cerr);
+  withCerrMuted([&] { detector->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE); });
   detector->setContactPointComputationMethod(dc::FCLCollisionDetector::DART);
   return detector;
 }

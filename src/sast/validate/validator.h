@@ -4,7 +4,7 @@
 #include <string>
 
 #include "sast/core/problem.h"
-#include "sast/planner/plan.h"
+#include "sast/core/plan.h"
 
 namespace sast {
 

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "sast/planner/plan.h"
+#include "sast/core/plan.h"
 
 namespace sast {
 

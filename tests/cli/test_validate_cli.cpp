@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "hand_plan.h"
-#include "sast/core/problem_io.h"
+#include "support/hand_plan.h"
+#include "sast/io/problem_io.h"
 #include "sast/io/plan_io.h"
 
 namespace sast {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "sast/io/bench_log.h"
+#include "sast/bench/bench_log.h"
 
 #include <fmt/format.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>

@@ -2,7 +2,7 @@
 // `sast generate` run as a user runs it: the built executable, its output and exit statuses.
 #include <gtest/gtest.h>
 
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/problems/generators.h"
 #include "support/run_sast.h"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sast/core/error.h"
+#include "sast/io/file_io.h"
 
 namespace sast {
 namespace {
@@ -387,26 +388,6 @@ std::string problemToYaml(const Problem& p) {
   emitArrangement(e, p, p.goal());
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
-}
-
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write file");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": write failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write file: " + ec.message());
-  }
 }
 
 void saveProblem(const Problem& problem, const std::string& path) {

@@ -21,8 +21,4 @@ std::string problemToYaml(const Problem& problem);
 /// Writes problemToYaml() to `path` (atomically: a temporary file renamed into place).
 void saveProblem(const Problem& problem, const std::string& path);
 
-/// Writes `text` to `path` through a temporary file renamed into place, so that a reader never
-/// sees a partial file. Throws InputError when the file cannot be written.
-void writeFileAtomically(const std::string& path, const std::string& text);
-
 }  // namespace sast

@@ -3,6 +3,8 @@
 // ompl_benchmark_statistics parses, and bad input refused before anything runs.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "support/bench_db.h"
 #include "support/run_sast.h"
 
@@ -56,6 +58,37 @@ TEST_F(BenchCli, TinyBenchWritesALogThatOmplParsesAndTheTables) {
         "1 trials per column, timeout 3 s, 1 sampler thread, seed 5"}) {
     EXPECT_NE(md.find(heading), std::string::npos) << heading << "\n" << md;
   }
+}
+
+// A bench trial is the run `sast plan --seed` of its seed: the planner seeds every generator
+// (OMPL's included) from its seed, so nothing of the trials before it carries over.
+TEST_F(BenchCli, ATrialReplaysWithPlanSeed) {
+  const fs::path log = dir_ / "bench.log", db = dir_ / "bench.db";
+  const CliResult bench = sast("bench '" + kSwap + "' --trials 2 --timeout 120 --seed 3 " +
+                               "--no-simplify --log '" + log.string() + "'");
+  ASSERT_EQ(bench.status, 0) << bench.err;
+  test::parseBenchLog(log, db);
+  const std::string trial =
+      query(db, "SELECT solved, nodes, raw_length, motion_plans FROM runs WHERE seed = 4");
+  ASSERT_EQ(trial.substr(0, 2), "1|") << trial;
+
+  const CliResult plan =
+      sast("plan '" + kSwap + "' --seed 4 --timeout 120 --threads 1 --no-simplify");
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  // "solved swap2 in T s: L steps (L before simplification, 0.0 s), N nodes, C stability
+  // checks, M motion plans, seed 4"
+  int steps = 0, raw = 0, nodes = 0, checks = 0, motions = 0;
+  const std::size_t colon = plan.out.find(": ");
+  ASSERT_NE(colon, std::string::npos) << plan.out;
+  ASSERT_EQ(std::sscanf(plan.out.c_str() + colon,
+                        ": %d steps (%d before simplification, %*f s), %d nodes, %d stability "
+                        "checks, %d motion plans",
+                        &steps, &raw, &nodes, &checks, &motions),
+            5)
+      << plan.out;
+  EXPECT_EQ(trial, "1|" + std::to_string(nodes) + "|" + std::to_string(raw) + "|" +
+                       std::to_string(motions) + "\n")
+      << plan.out;
 }
 
 TEST_F(BenchCli, WithoutSummaryFileTheSummaryGoesToStdout) {

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "sast/core/problem.h"
-#include "sast/planner/plan.h"
+#include "sast/core/plan.h"
 #include "sast/robot/robot.h"
 
 namespace sast::test {

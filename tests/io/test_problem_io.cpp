@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "sast/core/error.h"
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 
 namespace sast {
 namespace {
