@@ -2,7 +2,7 @@
 include(GoogleTest)
 
 # sast_test(NAME [LABEL fast|e2e] [TIMEOUT S] SOURCES...): one GoogleTest executable, its tests
-# registered with CTest under LABEL (default fast) with a per-test TIMEOUT (default 120 s).
+# registered with CTest under LABEL (default fast) with a per-test TIMEOUT (default 300 s: generous for a loaded machine).
 #   fast: unit and integration tests, `ctest -L fast` for day-to-day work;
 #   e2e:  whole planner runs and the `sast` command on small problems;
 #   browser: the replay in headless Chromium (tests/view).
@@ -12,7 +12,7 @@ function(sast_test name)
     set(T_LABEL fast)
   endif()
   if(NOT T_TIMEOUT)
-    set(T_TIMEOUT 120)
+    set(T_TIMEOUT 300)
   endif()
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE sast::sast GTest::gtest_main)

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "sast/io/problem_io.h"
 #include "sast/bench/bench_log.h"
+#include "sast/io/file_io.h"
 #include "support/bench_db.h"
 #include "support/run_sast.h"
 
