@@ -6,6 +6,7 @@
 #
 #   core <- problems, robot, sim;  robot <- motion;  motion, sim <- planner;
 #   io (core, robot), validate (robot, sim), bench (planner, problems, io) above.
+include(GNUInstallDirs)
 function(sast_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPENDS;PUBLIC;PRIVATE" ${ARGN})
   set(target sast_${name})
@@ -14,11 +15,15 @@ function(sast_module name)
   set(include_dir ${PROJECT_BINARY_DIR}/include/${name})
   file(MAKE_DIRECTORY ${include_dir}/sast)
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${include_dir}/sast/${name} SYMBOLIC)
-  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${include_dir}>)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${include_dir}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   list(TRANSFORM M_DEPENDS PREPEND sast::)
   target_link_libraries(${target} PUBLIC ${M_DEPENDS} ${M_PUBLIC} PRIVATE ${M_PRIVATE})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS ${target} EXPORT sastTargets)
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sast/${name}
+          FILES_MATCHING PATTERN "*.h")
 endfunction()
 
 add_subdirectory(core)
@@ -35,3 +40,17 @@ add_library(sast INTERFACE)
 add_library(sast::sast ALIAS sast)
 target_link_libraries(sast INTERFACE sast::core sast::problems sast::robot sast::sim sast::motion
                                      sast::planner sast::io sast::validate sast::bench)
+set_target_properties(sast PROPERTIES EXPORT_NAME sast)
+install(TARGETS sast EXPORT sastTargets)
+
+# The installed package: find_package(sast) gives the sast:: targets (examples/consumer).
+include(CMakePackageConfigHelpers)
+set(SAST_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sast)
+install(EXPORT sastTargets NAMESPACE sast:: DESTINATION ${SAST_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/sastConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/sastConfig.cmake
+                              INSTALL_DESTINATION ${SAST_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/sastConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/sastConfig.cmake ${PROJECT_BINARY_DIR}/sastConfigVersion.cmake
+        DESTINATION ${SAST_CMAKE_DIR})
