@@ -26,7 +26,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
-find_package(DART 6.12 REQUIRED COMPONENTS utils-urdf collision-bullet CONFIG)
+find_package(DART 6.12 REQUIRED COMPONENTS utils-urdf collision-bullet collision-ode CONFIG)
 find_package(ompl REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -3,6 +3,8 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE sast::sast benchmark::benchmark)
+# The shape scenes it shares with the simulator tests.
+target_include_directories(bench_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(bench_sim PRIVATE -Wall -Wextra)
 
 # Agreement of the incremental stability checks with the full ones (docs/simulator.md).

@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include "sast/sim/simulator.h"
+#include "sim/shape_scenes.h"
 
 namespace sast {
 namespace {
@@ -69,6 +70,44 @@ void collisionCheck(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sim.collisionFree(p.start()));
 }
 
+/// One stable() check of shape case range(1) (test::shapeCases(): stacks of cans and cubes
+/// that rest, overhangs that fall) with detector range(0) and the default LCP solver. Counters:
+/// `stable`, and `drift_m`, the largest displacement over the whole settle time (no early
+/// exit), far beyond the tolerance for an object that falls.
+void shapeCase(benchmark::State& state) {
+  const test::ShapeCase c = test::shapeCases().at(static_cast<std::size_t>(state.range(1)));
+  SimulatorOptions o;
+  o.collision = static_cast<CollisionBackend>(state.range(0));
+  o.contacts_per_pair = static_cast<std::size_t>(state.range(2));
+  Simulator sim(c.problem, o);
+  bool stable = false;
+  for (auto _ : state) benchmark::DoNotOptimize(stable = sim.stable(c.problem.start()));
+  o.early_exit = false;
+  Simulator full(c.problem, o);
+  StabilityReport r;
+  full.stable(c.problem.start(), &r);
+  state.counters["stable"] = stable;
+  state.counters["drift_m"] = r.displacement;
+  state.counters["collision_free"] = sim.collisionFree(c.problem.start());
+  state.SetLabel(c.name);
+}
+
+/// One stable() check of a resting stack of six: cubes and cans alternating (range(1) = 1) or
+/// six cubes (0), with detector range(0) keeping range(2) contacts per pair (Ode; 0: all).
+void stackOfSix(benchmark::State& state) {
+  const Problem p = test::stackOfSix(state.range(1) == 1);
+  SimulatorOptions o;
+  o.collision = static_cast<CollisionBackend>(state.range(0));
+  o.contacts_per_pair = static_cast<std::size_t>(state.range(2));
+  Simulator sim(p, o);
+  StabilityReport r;
+  bool stable = false;
+  for (auto _ : state) benchmark::DoNotOptimize(stable = sim.stable(p.start(), &r));
+  state.counters["stable"] = stable;
+  state.counters["drift_m"] = r.displacement;
+  state.SetLabel(p.name());
+}
+
 /// How a check is made in the full-versus-incremental benchmarks.
 enum Check { kFull, kIsland, kIslandAtRest };
 
@@ -127,8 +166,8 @@ void checkKinds(benchmark::internal::Benchmark* b) {
 
 /// Arguments: detector, LCP solver, then each of `extra` as a third argument (if any).
 void configurations(benchmark::internal::Benchmark* b, const std::vector<int64_t>& extra) {
-  for (CollisionBackend d :
-       {CollisionBackend::Dart, CollisionBackend::Fcl, CollisionBackend::Bullet})
+  for (CollisionBackend d : {CollisionBackend::Dart, CollisionBackend::Fcl,
+                             CollisionBackend::Bullet, CollisionBackend::Ode})
     for (LcpSolver l : {LcpSolver::Dantzig, LcpSolver::Pgs}) {
       if (extra.empty()) b->Args({static_cast<int>(d), static_cast<int>(l)});
       for (int64_t x : extra) b->Args({static_cast<int>(d), static_cast<int>(l), x});
@@ -146,6 +185,32 @@ void overhangs(benchmark::internal::Benchmark* b) {
   configurations(b, {45, 50, 60});
 }
 
+/// Every detector that has cylinders, on every shape case.
+void shapeCases(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"detector", "case", "per_pair"});
+  for (CollisionBackend d :
+       {CollisionBackend::Fcl, CollisionBackend::Bullet, CollisionBackend::Ode})
+    for (int per_pair : {0, 4, 6})
+      for (std::size_t c = 0; c < test::shapeCases().size(); ++c)
+        if (d == CollisionBackend::Ode || per_pair == 0)
+          b->Args({static_cast<int>(d), static_cast<int64_t>(c), per_pair});
+  b->Unit(benchmark::kMillisecond);
+}
+
+void stacksOfSix(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"detector", "cans", "per_pair"});
+  for (CollisionBackend d : {CollisionBackend::Dart, CollisionBackend::Fcl,
+                             CollisionBackend::Bullet, CollisionBackend::Ode})
+    for (int cans : {0, 1})
+      for (int per_pair : {0, 4, 5, 6})
+        if ((d != CollisionBackend::Dart || cans == 0) &&
+            (d == CollisionBackend::Ode || per_pair == 0))
+          b->Args({static_cast<int>(d), cans, per_pair});
+  b->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK(shapeCase)->Apply(shapeCases);
+BENCHMARK(stackOfSix)->Apply(stacksOfSix);
 BENCHMARK(restingStack)->Apply(detectorsAndSolvers);
 BENCHMARK(overhangingStack)->Apply(overhangs);
 BENCHMARK(placeBeside)->Apply(checkKinds);

@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: BSD-3-Clause
-sast_test(test_sim test_simulator.cpp)
+sast_test(test_sim test_simulator.cpp test_shapes.cpp)

@@ -33,7 +33,7 @@ Problem cubes(int n, Arrangement a = {}) {
 TEST(Simulator, SixCubeStackIsStable) {
   const Problem p = cubes(6);
   Simulator sim(p);
-  EXPECT_EQ(sim.collisionBackend(), CollisionBackend::Dart);
+  EXPECT_EQ(sim.collisionBackend(), CollisionBackend::Ode);
   StabilityReport r;
   EXPECT_TRUE(sim.collisionFree(p.start()));
   EXPECT_TRUE(sim.stable(p.start(), &r));
@@ -234,8 +234,8 @@ TEST(Simulator, ChecksDoNotDependOnThePreviousOnes) {
   const Problem p = cubes(6);
   Arrangement toppling = p.start();
   toppling[5] = at(0.5 + 0.7 * kSide, 0, 5.5 * kSide);
-  for (CollisionBackend b :
-       {CollisionBackend::Dart, CollisionBackend::Fcl, CollisionBackend::Bullet}) {
+  for (CollisionBackend b : {CollisionBackend::Dart, CollisionBackend::Fcl,
+                             CollisionBackend::Bullet, CollisionBackend::Ode}) {
     SimulatorOptions o;
     o.collision = b;
     o.early_exit = false;
@@ -288,7 +288,7 @@ TEST(Simulator, CylinderStandsOnTheTable) {
   d.start = d.goal = {at(0.5, 0, 0.05)};
   const Problem p(d);
   Simulator sim(p);
-  EXPECT_EQ(sim.collisionBackend(), CollisionBackend::Fcl);
+  EXPECT_EQ(sim.collisionBackend(), CollisionBackend::Ode);
   EXPECT_TRUE(sim.collisionFree(p.start()));
   EXPECT_TRUE(sim.stable(p.start()));
   SimulatorOptions dart;

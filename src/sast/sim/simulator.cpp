@@ -8,6 +8,7 @@
 #include <dart/collision/bullet/BulletCollisionDetector.hpp>
 #include <dart/collision/dart/DARTCollisionDetector.hpp>
 #include <dart/collision/fcl/FCLCollisionDetector.hpp>
+#include <dart/collision/ode/OdeCollisionDetector.hpp>
 #include <dart/constraint/BoxedLcpConstraintSolver.hpp>
 #include <dart/constraint/ContactConstraint.hpp>
 #include <dart/constraint/DantzigBoxedLcpSolver.hpp>
@@ -56,13 +57,116 @@ bool hasCylinder(const Problem& p) {
   return false;
 }
 
-dc::CollisionDetectorPtr makeDetector(CollisionBackend backend) {
+/// Holds a process-wide mutex from its construction to its destruction, and lets it go in
+/// between (unlock(), relock()).
+class OdeGuard {
+ protected:
+  OdeGuard() { mutex().lock(); }
+  ~OdeGuard() { mutex().unlock(); }
+  static void unlock() { mutex().unlock(); }
+  static void relock() { mutex().lock(); }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+};
+
+/// Keeps at most `keep` of the contacts in `contacts` (all of one pair of shapes), spread over
+/// the contact patch: the deepest first, then each time the one farthest from those kept.
+void spreadContacts(std::vector<dc::Contact>& contacts, std::size_t keep) {
+  if (contacts.size() <= keep) return;
+  std::vector<dc::Contact> kept;
+  std::vector<double> nearest(contacts.size(), INFINITY);  // distance to the nearest kept
+  std::size_t next = 0;
+  for (std::size_t i = 1; i < contacts.size(); ++i)
+    if (contacts[i].penetrationDepth > contacts[next].penetrationDepth) next = i;
+  while (kept.size() < keep) {
+    kept.push_back(contacts[next]);
+    nearest[next] = -1;
+    for (std::size_t i = 0; i < contacts.size(); ++i)
+      if (nearest[i] >= 0)
+        nearest[i] = std::min(nearest[i], (contacts[i].point - contacts[next].point).norm());
+    next = static_cast<std::size_t>(std::max_element(nearest.begin(), nearest.end()) -
+                                    nearest.begin());
+  }
+  contacts = std::move(kept);
+}
+
+/// ODE's detector, created and destroyed under a lock: each one initialises ODE (dInitODE2) and
+/// closes it (dCloseODE) through a process-wide counter that ODE does not guard, and every thread
+/// of the planner has its own simulator. OdeGuard is the first base: it locks before
+/// OdeCollisionDetector is built and unlocks after it is destroyed.
+///
+/// ODE reports up to 8 contacts where a cylinder's end rests on a face (a box face, 4 points)
+/// and 9 between two cylinders' ends; the contact LCP grows with their number, so each pair of
+/// shapes keeps at most `per_pair` of them, spread over the patch (spreadContacts()).
+class LockedOdeDetector : private OdeGuard, public dc::OdeCollisionDetector {
+ public:
+  static std::shared_ptr<LockedOdeDetector> create(std::size_t per_pair) {
+    return std::shared_ptr<LockedOdeDetector>(new LockedOdeDetector(per_pair));
+  }
+  ~LockedOdeDetector() override { relock(); }
+
+  bool collide(dc::CollisionGroup* group, const dc::CollisionOption& option,
+               dc::CollisionResult* result) override {
+    const bool hit = OdeCollisionDetector::collide(group, option, result);
+    if (result) thin(*result);
+    return hit;
+  }
+  bool collide(dc::CollisionGroup* group1, dc::CollisionGroup* group2,
+               const dc::CollisionOption& option, dc::CollisionResult* result) override {
+    const bool hit = OdeCollisionDetector::collide(group1, group2, option, result);
+    if (result) thin(*result);
+    return hit;
+  }
+
+ private:
+  explicit LockedOdeDetector(std::size_t per_pair) : per_pair_(per_pair) { unlock(); }
+
+  /// At most per_pair_ contacts for each pair of shapes in `result`, in their order.
+  void thin(dc::CollisionResult& result) const {
+    if (per_pair_ == 0) return;
+    std::vector<std::vector<dc::Contact>> pairs;
+    for (const dc::Contact& c : result.getContacts()) {
+      auto same = [&](const std::vector<dc::Contact>& p) {
+        return (p[0].collisionObject1 == c.collisionObject1 &&
+                p[0].collisionObject2 == c.collisionObject2) ||
+               (p[0].collisionObject1 == c.collisionObject2 &&
+                p[0].collisionObject2 == c.collisionObject1);
+      };
+      const auto it = std::find_if(pairs.begin(), pairs.end(), same);
+      if (it == pairs.end())
+        pairs.push_back({c});
+      else
+        it->push_back(c);
+    }
+    if (std::none_of(pairs.begin(), pairs.end(),
+                     [&](const auto& p) { return p.size() > per_pair_; }))
+      return;
+    result.clear();
+    for (std::vector<dc::Contact>& p : pairs) {
+      spreadContacts(p, per_pair_);
+      for (const dc::Contact& c : p) result.addContact(c);
+    }
+  }
+
+  std::size_t per_pair_;
+};
+
+}  // namespace
+
+dc::CollisionDetectorPtr makeCollisionDetector(CollisionBackend backend,
+                                               std::size_t contacts_per_pair) {
   switch (backend) {
     case CollisionBackend::Dart:
       return dc::DARTCollisionDetector::create();
     case CollisionBackend::Bullet:
       return dc::BulletCollisionDetector::create();
-    case CollisionBackend::Auto:  // resolved by the constructor
+    case CollisionBackend::Auto:
+    case CollisionBackend::Ode:
+      return LockedOdeDetector::create(contacts_per_pair);
     case CollisionBackend::Fcl: {
       auto fcl = dc::FCLCollisionDetector::create();
       // FCL's primitives, chosen knowingly (docs/simulator.md): DART's warning is muted.
@@ -73,6 +177,8 @@ dc::CollisionDetectorPtr makeDetector(CollisionBackend backend) {
   }
   return nullptr;
 }
+
+namespace {
 
 /// m/s, the fastest DART pushes penetrating bodies apart (see the constructor).
 constexpr double kMaxErrorReductionVelocity = 0.01;
@@ -104,6 +210,7 @@ double objectDisplacement(const Shape& shape, const Pose& from, const Pose& to) 
 struct Simulator::World {
   dart::simulation::WorldPtr world;
   CollisionBackend backend = CollisionBackend::Dart;
+  std::size_t contacts_per_pair = 0;
   std::vector<dd::SkeletonPtr> objects;
   dd::SkeletonPtr obstacles;
   std::vector<Shape> shapes;  ///< per object
@@ -114,7 +221,7 @@ struct Simulator::World {
 
   /// Installs a fresh detector in the world's constraint solver and the query groups.
   void installDetector() {
-    detector = makeDetector(backend);
+    detector = makeCollisionDetector(backend, contacts_per_pair);
     world->getConstraintSolver()->setCollisionDetector(detector);
     object_group = detector->createCollisionGroup();
     for (const auto& s : objects) object_group->addShapeFramesOf(s.get());
@@ -160,8 +267,8 @@ Simulator::Simulator(const Problem& problem, SimulatorOptions options)
     : problem_(problem), options_(options), world_(std::make_unique<World>()) {
   World& w = *world_;
   w.backend = options_.collision;
-  if (w.backend == CollisionBackend::Auto)
-    w.backend = hasCylinder(problem_) ? CollisionBackend::Fcl : CollisionBackend::Dart;
+  w.contacts_per_pair = options_.contacts_per_pair;
+  if (w.backend == CollisionBackend::Auto) w.backend = CollisionBackend::Ode;
   if (w.backend == CollisionBackend::Dart && hasCylinder(problem_))
     throw InputError("simulator: DART's collision detector does not support cylinders");
 

@@ -10,6 +10,10 @@
 #include "sast/core/pose.h"
 #include "sast/core/problem.h"
 
+namespace dart::collision {
+class CollisionDetector;
+}
+
 namespace sast {
 
 /// The colliding pair found by Simulator::collisionFree(): object or obstacle names and the
@@ -32,11 +36,15 @@ double objectDisplacement(const Shape& shape, const Pose& from, const Pose& to);
 
 /// Collision detectors of DART the simulator can run on (measurements in docs/simulator.md).
 enum class CollisionBackend {
-  Auto,    ///< Dart when every shape is a box or a sphere, Fcl otherwise (Dart lacks cylinders)
+  Auto,    ///< the default for every problem, whatever its shapes: Ode
   Dart,    ///< DART's own analytic detector (boxes and spheres only)
   Fcl,     ///< FCL with analytic primitives (DART's own routines for box and sphere pairs)
   Bullet,  ///< Bullet; a fresh detector is installed before every check (Bullet caches contacts)
+  Ode,     ///< ODE's analytic colliders (boxes, spheres, cylinders, capsules, meshes)
 };
+
+/// SimulatorOptions::contacts_per_pair by default.
+constexpr std::size_t kDefaultContactsPerPair = 4;
 
 /// The boxed LCP solvers DART offers for contact constraints.
 enum class LcpSolver {
@@ -44,10 +52,20 @@ enum class LcpSolver {
   Pgs,      ///< projected Gauss-Seidel only
 };
 
+/// A new DART collision detector of kind `backend` (Auto: the default, Ode), set up as the
+/// simulator uses it (`contacts_per_pair`: SimulatorOptions::contacts_per_pair). The validator's
+/// replay takes its detector from here too, so that both judge contacts alike. Safe to call
+/// from any thread.
+std::shared_ptr<dart::collision::CollisionDetector> makeCollisionDetector(
+    CollisionBackend backend, std::size_t contacts_per_pair = kDefaultContactsPerPair);
+
 /// Implementation choices of the simulator; the physics itself comes from the Problem.
 struct SimulatorOptions {
   CollisionBackend collision = CollisionBackend::Auto;  ///< collision detector
   LcpSolver lcp = LcpSolver::Dantzig;                   ///< contact LCP solver
+  /// Ode only: contacts kept per pair of touching shapes, spread over the contact patch (ODE
+  /// reports 8 for a can standing on a box, 9 between cans; 0 keeps all; docs/simulator.md).
+  std::size_t contacts_per_pair = kDefaultContactsPerPair;
   double contact_tolerance = 1e-3;  ///< m, penetration up to this is resting contact
   bool early_exit = true;           ///< stable() stops once an object exceeds the tolerance
   double rest_interval = 0.1;       ///< s, settle() checks for rest at this period

@@ -17,6 +17,7 @@
 #include <limits>
 #include <set>
 
+#include "sast/sim/simulator.h"
 #include "sast/validate/scene.h"
 
 namespace sast {
@@ -60,7 +61,9 @@ class Replay {
     dt_ = ph.time_step;
     world_->setTimeStep(dt_);
     world_->setGravity(Eigen::Vector3d(0, 0, -9.81));
-    world_->getConstraintSolver()->setCollisionDetector(makeDetector());
+    // The simulator's detector: the replay judges contacts as the planner's checks did.
+    world_->getConstraintSolver()->setCollisionDetector(
+        makeCollisionDetector(CollisionBackend::Auto));
     world_->getConstraintSolver()->getCollisionOption().collisionFilter = filter_;
 
     for (const Obstacle& o : problem.obstacles()) {

@@ -10,7 +10,8 @@
 
 namespace sast {
 
-/// Replays `plan` in a DART world of its own (FCL primitives, the problem's physics): the arm,
+/// Replays `plan` in a DART world of its own (the simulator's collision detector,
+/// makeCollisionDetector(), and the problem's physics): the arm,
 /// driven kinematically by velocity-actuated joints, follows every TRANSIT and TRANSFER at
 /// params.execution_speed; during TRANSFER the held object is driven kinematically along with
 /// the TCP; after the last step the world settles for physics().settle_time. The first moment an
