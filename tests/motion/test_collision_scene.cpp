@@ -98,6 +98,39 @@ TEST(CollisionScene, HeldCubeRestsOnTheTableButMustNotSinkIntoIt) {
   EXPECT_TRUE(scene.valid(*q));
 }
 
+// Issue 12: a cube put down 0.74 mm into the cube beside it passed a uniformly shrunk check,
+// and the physics replay then pushed the neighbour 11 mm. The allowance is vertical only.
+TEST(CollisionScene, HeldCubeMayRestOnASupportButNotSinkIntoANeighbourBesideIt) {
+  const double side = test::kCube;
+  const Problem p = cubeProblem({cubeAt(0.5, 0.3), cubeAt(0.5, 0.0)});
+  MotionPlanner planner(p);
+  CollisionScene& scene = planner.scene();
+  std::mt19937_64 rng(5);
+  const Pose grasp = topDownGrasp(planner.robot());
+  scene.setArrangement(p.start());
+  scene.setHeld(0, grasp);
+  // Beside c1 on the table, away from it across the fingers' closing direction (TCP y): 0.74 mm
+  // into it (a collision), 1 mm clear of it (none).
+  const Eigen::Vector3d across = grasp.linear().col(0);
+  for (const auto& [gap, expect_valid] : {std::pair{-0.00074, false}, std::pair{0.001, true}}) {
+    const Pose beside = cubeAt(0.5, 0.0) * Eigen::Translation3d((side + gap) * across);
+    bool any = false;
+    std::string why;
+    for (const JointVector& q : planner.robot().inverseKinematics(beside * grasp, rng, 8)) {
+      any = true;
+      EXPECT_EQ(scene.valid(q, &why), expect_valid) << "gap " << gap << ": " << why;
+      if (!expect_valid) {
+        EXPECT_TRUE(names(why, "held c0", "c1")) << why;
+      }
+    }
+    EXPECT_TRUE(any);
+  }
+  // On top of c1, 1 mm into it: resting contact, no collision.
+  const Pose on = cubeAt(0.5, 0.0) * Eigen::Translation3d(0, 0, side - 0.001);
+  const auto q = test::validIk(planner, on * grasp, rng);
+  EXPECT_TRUE(q);
+}
+
 TEST(CollisionScene, HeldCubeIsCheckedAgainstOtherCubesNotAgainstTheHand) {
   const Problem p = cubeProblem({cubeAt(0.5, 0.0), cubeAt(0.5, 0.3)});
   MotionPlanner planner(p);

@@ -41,19 +41,15 @@ dart::collision::CollisionDetectorPtr makeDetector() {
   return detector;
 }
 
-// The DART shape of a problem shape, every extent reduced by `shrink` on each side (kept at
-// least half the original extent).
-ShapePtr makeShape(const Shape& s, double shrink = 0.0) {
-  auto less = [shrink](double half) { return std::max(half - shrink, 0.5 * half); };
+// The DART shape of a problem shape.
+ShapePtr makeShape(const Shape& s) {
   switch (s.type) {
     case Shape::Type::Box:
-      return std::make_shared<dart::dynamics::BoxShape>(Eigen::Vector3d(
-          2 * less(s.size.x() / 2), 2 * less(s.size.y() / 2), 2 * less(s.size.z() / 2)));
+      return std::make_shared<dart::dynamics::BoxShape>(s.size);
     case Shape::Type::Sphere:
-      return std::make_shared<dart::dynamics::SphereShape>(less(s.radius));
+      return std::make_shared<dart::dynamics::SphereShape>(s.radius);
     case Shape::Type::Cylinder:
-      return std::make_shared<dart::dynamics::CylinderShape>(less(s.radius),
-                                                             2 * less(s.length / 2));
+      return std::make_shared<dart::dynamics::CylinderShape>(s.radius, s.length);
   }
   return nullptr;
 }
@@ -66,7 +62,6 @@ struct CollisionScene::Impl {
     enum Part { Link, Obstacle, Object, Held } part;
     int index;  ///< Link: rigid part of the robot; Obstacle, Object, Held: problem index
     std::string name;
-    bool full = false;  ///< Held: the full-size copy (else the one shrunk by the tolerance)
   };
 
   // Decides which pairs of the single group are checked (see the class comment).
@@ -78,7 +73,6 @@ struct CollisionScene::Impl {
       const Entry* y = &scene->entry(b);
       if (x->part > y->part) std::swap(x, y);
       if (scene->calibrating) return scene->calibrationIgnores(*x, *y);
-      if (y->part == Entry::Held && y->full == scene->allowance) return true;  // the other copy
       const int held = scene->held;
       switch (x->part) {
         case Entry::Link:
@@ -104,7 +98,7 @@ struct CollisionScene::Impl {
     }
   };
 
-  Impl(const Problem& problem, Robot& r, double tolerance) : robot(r) {
+  Impl(const Problem& problem, Robot& r, double tolerance) : robot(r), raise(tolerance) {
     detector = makeDetector();
     group = detector->createCollisionGroup();
     filter = std::make_shared<Filter>();
@@ -127,12 +121,10 @@ struct CollisionScene::Impl {
       f->setShape(makeShape(obj.shape));
       add(f.get(), {Entry::Object, static_cast<int>(i), obj.name});
       objects.push_back(f);
-      for (const bool full : {false, true}) {
-        auto h = std::make_shared<SimpleFrame>(robot.tcpBody(), "held " + obj.name);
-        h->setShape(makeShape(obj.shape, full ? 0.0 : tolerance));
-        add(h.get(), {Entry::Held, static_cast<int>(i), "held " + obj.name, full});
-        held_frames.push_back(h);
-      }
+      auto h = std::make_shared<SimpleFrame>(robot.tcpBody(), "held " + obj.name);
+      h->setShape(makeShape(obj.shape));
+      add(h.get(), {Entry::Held, static_cast<int>(i), "held " + obj.name});
+      held_frames.push_back(h);
     }
     calibrate();
   }
@@ -290,7 +282,9 @@ struct CollisionScene::Impl {
   int hand_part = -1;
   std::vector<int> parent_part;  // part reached through the arm joint at a part's root, or -1
   int held = -1;
-  bool allowance = true;  // the held object's shrunk copy is checked, else its full-size one
+  bool allowance = true;  // the held object's copy is checked raised by `raise`, else in place
+  double raise = 0;       // m, world +z: the held object's resting-contact allowance
+  Pose held_offset = Pose::Identity();  // the held copy in the TCP body's frame
   std::size_t checks = 0;
 };
 
@@ -310,10 +304,7 @@ void CollisionScene::setHeld(int o, const Pose& grasp) {
   if (o < -1 || o >= static_cast<int>(impl_->objects.size()))
     throw InputError("held object: index " + std::to_string(o) + " out of range");
   impl_->held = o;
-  if (o >= 0)
-    for (std::size_t k : {0, 1})
-      impl_->held_frames[2 * static_cast<std::size_t>(o) + k]->setRelativeTransform(
-          impl_->robot.tcpOffset() * grasp.inverse());
+  impl_->held_offset = impl_->robot.tcpOffset() * grasp.inverse();
 }
 
 void CollisionScene::setHeldAllowance(bool on) { impl_->allowance = on; }
@@ -323,6 +314,17 @@ int CollisionScene::held() const { return impl_->held; }
 bool CollisionScene::valid(const JointVector& q, std::string* why) {
   ++impl_->checks;
   impl_->robot.setPositions(q);
+  if (impl_->held >= 0) {
+    // The allowance lifts the held copy along world +z: into the support below it may sink
+    // `raise`, into a neighbour beside it not at all (a uniform shrink let a placed cube push
+    // its neighbour: docs/motion.md).
+    Pose offset = impl_->held_offset;
+    if (impl_->allowance) {
+      const Pose body = impl_->robot.tcpBody()->getWorldTransform();
+      offset = body.inverse() * Eigen::Translation3d(0, 0, impl_->raise) * body * offset;
+    }
+    impl_->held_frames[static_cast<std::size_t>(impl_->held)]->setRelativeTransform(offset);
+  }
   dart::collision::CollisionResult result;
   if (!impl_->group->collide(impl_->option, &result)) return true;
   if (why && result.getNumContacts() > 0) {

@@ -20,11 +20,11 @@ namespace sast {
 /// the parts of the pairs Robot::neverCollidingPairs() declares (Panda: link1-link3), robot vs
 /// obstacles and objects, except pairs that collide in every one of 100 random configurations
 /// (the base in the table it is mounted on: MoveIt's "always in collision"), the
-/// held object vs obstacles, objects and the links outside the hand. The held object is shrunk by
-/// `held_tolerance` (m) on every side, so that resting contact with its support, or a
-/// penetration below that depth, is not a collision; setHeldAllowance(false) checks a full-size
-/// copy instead. Objects among themselves and with obstacles
-/// are not checked: that is the Simulator's question.
+/// held object vs obstacles, objects and the links outside the hand. The held object is checked
+/// at full size, raised by `held_tolerance` (m) along world +z, so that resting contact with the
+/// support below it, or a vertical penetration below that depth, is not a collision, while its
+/// sides get no allowance; setHeldAllowance(false) checks it where it is. Objects among
+/// themselves and with obstacles are not checked: that is the Simulator's question.
 class CollisionScene {
  public:
   /// Binds to `robot`'s skeleton, which must outlive the scene and keep its body nodes.
@@ -38,8 +38,8 @@ class CollisionScene {
   /// Attaches object `o` to the TCP at `grasp` (TCP pose in the object's frame) and removes its
   /// copy in the world; o = -1 releases it (TRANSIT).
   void setHeld(int o, const Pose& grasp = Pose::Identity());
-  /// Whether the held object gets its resting-contact allowance (shrunk by held_tolerance, the
-  /// default) or is checked at full size (TRANSFER's free part, clear of every support).
+  /// Whether the held object gets its resting-contact allowance (raised by held_tolerance, the
+  /// default) or is checked where it is (TRANSFER's free part, clear of every support).
   void setHeldAllowance(bool on);
   /// The held object, or -1.
   int held() const;

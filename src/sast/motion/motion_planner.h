@@ -33,7 +33,8 @@ struct MotionParams {
   double resolution = 0.01;
   /// rad: largest change of any joint between two consecutive returned waypoints.
   double waypoint_step = 0.1;
-  /// m: how deep the held object may sink into another body (resting contact with its support).
+  /// m: how deep the held object may sink vertically into the body below it (resting contact
+  /// with its support) along TRANSFER's lift and descent; its sides get no allowance.
   double held_tolerance = 0.002;
   /// m: TRANSIT's straight approach to a grasp configuration and straight retreat from one,
   /// along the TCP's approach axis (z); 0: none.
