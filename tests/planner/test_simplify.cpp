@@ -74,10 +74,13 @@ TEST(Simplify, MergesTwoMovesOfAnObjectInARow) {
   EXPECT_EQ(out.stats.length, 4);
   EXPECT_GT(out.stats.simplify_time, 0);
   EXPECT_EQ(report.kept, 1);
+  // Tried first, as they remove two moves: c1 straight from the top to the bottom, before c0
+  // leaves (a collision) or after (c1 floats). Then c1 straight to T3 (one arrangement changed).
   // The four-move plan's own changes were all tried and refused: c1 cannot stay on c0 while c0
   // moves, nor go to the bottom before c0 leaves; c0 cannot stay while c1 comes down on it, nor
   // float on top before c1 is under it.
-  EXPECT_EQ(report.tried, 1 + 4);
+  EXPECT_EQ(report.tried, 3 + 4);
+  EXPECT_EQ(report.collide + report.unstable + report.no_motion, report.tried - report.kept);
   EXPECT_GT(report.stability_checks, 0u);
   EXPECT_GT(report.motion_plans, 0u);
   expectValid(out);
@@ -129,6 +132,42 @@ TEST(Simplify, KeepsAPlanWithoutRedundantMoves) {
   for (std::size_t k = 0; k < out.steps.size(); ++k) {
     EXPECT_EQ(out.steps[k].transit, plan.steps[k].transit) << k;
   }
+}
+
+TEST(Simplify, StopsAtItsTimeLimitWithTheBestPlanSoFar) {
+  const Plan plan = test::handPlan(
+      problem(), chain({{kC1, kT1}, {kC1, kT3}, {kC0, kT2}, {kC1, kBottom}, {kC0, kTop}}));
+  SimplifyParams params;
+  params.time_limit = 1e-9;  // over before the first change is tried
+  PlanSimplifier simplifier(problem(), params);
+  SimplifyReport report;
+  const Plan out = simplifier.simplify(plan, 1, &report);
+  EXPECT_TRUE(report.stopped);
+  EXPECT_EQ(report.tried, 0);
+  EXPECT_EQ(out.stats.length, 5);
+  expectValid(out);
+}
+
+// Issue 12's properties on plans of the planner: the shortest plan (reverse3: every cube moves
+// twice, docs/problems.md) and valid, replay included.
+TEST(Simplify, APlannerMadeReverse3PlanBecomesTheShortest) {
+  const Problem reverse3 = loadProblem(std::string(SAST_TEST_DATA) + "/planner/reverse3.yaml");
+  SastParams params;
+  params.seed = 5;
+  params.time_limit = 120;
+  params.sampler.threads = 1;
+  Sast planner(reverse3, params);
+  const SastResult result = planner.solve();
+  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
+  const ValidationResult raw = validatePlan(reverse3, result.plan);
+  EXPECT_TRUE(raw.valid) << raw.message;
+  PlanSimplifier simplifier(reverse3);
+  SimplifyReport report;
+  const Plan out = simplifier.simplify(result.plan, params.seed, &report);
+  EXPECT_EQ(out.stats.length, 6) << "from " << result.plan.stats.length;
+  EXPECT_FALSE(report.stopped);
+  const ValidationResult v = validatePlan(reverse3, out);
+  EXPECT_TRUE(v.valid) << v.message;
 }
 
 // A plan of the planner itself, with the validator's checks of what simplification decides.

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sast/planner/simplify.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <chrono>
 
 #include "sast/planner/sampler.h"
@@ -12,6 +15,17 @@ namespace {
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
+
+/// Adds the wall time of its scope to `total`.
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& total) : total_(total), begin_(now()) {}
+  ~Stopwatch() { total_ += now() - begin_; }
+
+ private:
+  double& total_;
+  double begin_;
+};
 
 /// The random stream of makeRng() the simplifier draws grasps from (0 is the search's, 1 + t
 /// its sampler threads').
@@ -26,40 +40,36 @@ constexpr double kSameConf = 1e-9;
 
 }  // namespace
 
-/// A shortened plan: its arrangements, and which step of the plan each of its steps stems from.
+std::string simplifySummary(const SimplifyReport& r) {
+  return fmt::format(
+      "simplify time (s): {:.2f} in all, collision {:.2f}, stability {:.2f}, grasps and motion "
+      "{:.2f}; {} changes tried, {} kept: {} collide, {} unstable, {} without motion; {} "
+      "Stable() calls, {} memoised verdicts, {} motion plans, {} steps replanned between their "
+      "own confs{}",
+      r.time, r.collision_time, r.stability_time, r.motion_time, r.tried, r.kept, r.collide,
+      r.unstable, r.no_motion, r.stability_checks, r.memo_hits, r.motion_plans, r.reused_steps,
+      r.stopped ? "; stopped early" : "");
+}
+
+/// A shortened plan: its arrangements, and for each of its steps the plan's step it stems from.
+/// Every arrangement is one of the plan's (`base`) with at most one object (`object`) moved.
 struct PlanSimplifier::Candidate {
+  int object = -1;  ///< the object whose moves changed
+  int removed = 0;  ///< moves fewer than the plan
   std::vector<Arrangement> arrangements;
-  std::vector<std::size_t> source;  ///< per step: the plan's step it stems from (and its object)
-  std::vector<bool> changed;        ///< per arrangement: made by the change, to be checked
+  std::vector<std::size_t> base;    ///< per arrangement: the plan's arrangement it differs from
+  std::vector<bool> changed;        ///< per arrangement: differs from its base (in `object`)
+  std::vector<std::size_t> source;  ///< per step: the plan's step (for the merged move: its first)
+  std::vector<bool> merged;         ///< per step: the merged move (no counterpart in the plan)
 
-  explicit Candidate(const Plan& plan)
-      : arrangements(plan.arrangements), changed(plan.arrangements.size(), false) {
-    for (std::size_t k = 0; k < plan.steps.size(); ++k) source.push_back(k);
+  /// Appends arrangement `a`, derived from the plan's arrangement `b`.
+  void push(const Plan& plan, Arrangement a, std::size_t b) {
+    changed.push_back(!approxEqual(a, plan.arrangements[b], kSame));
+    arrangements.push_back(std::move(a));
+    base.push_back(b);
   }
-
-  std::size_t object(const Plan& plan, std::size_t k) const {
-    return static_cast<std::size_t>(plan.steps[source[k]].object);
-  }
-
-  /// Whether step k picks and places its object at the same pose.
-  bool nullMove(const Plan& plan, std::size_t k) const {
-    const std::size_t o = object(plan, k);
-    return approxEqual(arrangements[k][o], arrangements[k + 1][o], kSame);
-  }
-
-  /// Step k goes, and with it arrangement `a` (k or k + 1; they are equal without step k).
-  void erase(std::size_t k, std::size_t a) {
-    arrangements.erase(arrangements.begin() + static_cast<std::ptrdiff_t>(a));
-    changed.erase(changed.begin() + static_cast<std::ptrdiff_t>(a));
-    source.erase(source.begin() + static_cast<std::ptrdiff_t>(k));
-  }
-
-  /// Object o rests at `pose` in arrangements first..last.
-  void place(std::size_t o, const Pose& pose, std::size_t first, std::size_t last) {
-    for (std::size_t m = first; m <= last; ++m) {
-      arrangements[m][o] = pose;
-      changed[m] = true;
-    }
+  std::size_t changes() const {
+    return static_cast<std::size_t>(std::count(changed.begin(), changed.end(), true));
   }
 };
 
@@ -69,78 +79,194 @@ PlanSimplifier::PlanSimplifier(const Problem& problem, SimplifyParams params)
       sim_(problem_),
       motion_(problem_, params_.motion) {}
 
-// Null moves first, then for each object moved twice in a row (moves i < j, none of it in
-// between): without move i, then without move j. A merged move that ends where it starts goes
-// as well.
+PlanSimplifier::MemoKey PlanSimplifier::key(const Arrangement& a, int o) {
+  MemoKey k{o, {}};
+  k.second.reserve(a.size() * 12);
+  for (const Pose& p : a) {
+    k.second.insert(k.second.end(), p.matrix().data(), p.matrix().data() + 12);
+  }
+  return k;
+}
+
+bool PlanSimplifier::collisionFree(const Arrangement& a) {
+  Stopwatch watch(report_.collision_time);
+  const auto [it, fresh] = collision_memo_.try_emplace(key(a, -1), false);
+  if (fresh)
+    it->second = sim_.collisionFree(a);
+  else
+    ++report_.memo_hits;
+  return it->second;
+}
+
+bool PlanSimplifier::stableGivenStableWithout(const Arrangement& a, int o) {
+  Stopwatch watch(report_.stability_time);
+  const auto [it, fresh] = stable_memo_.try_emplace(key(a, o), false);
+  if (fresh)
+    it->second = sim_.stableGivenStableWithout(a, o);
+  else
+    ++report_.memo_hits;
+  return it->second;
+}
+
+bool PlanSimplifier::stableWithoutGivenStable(const Arrangement& a, int o) {
+  Stopwatch watch(report_.stability_time);
+  const auto [it, fresh] = without_memo_.try_emplace(key(a, o), false);
+  if (fresh)
+    it->second = sim_.stableWithoutGivenStable(a, o);
+  else
+    ++report_.memo_hits;
+  return it->second;
+}
+
+// Null moves; then, for each object o and each run of its moves a..b in a row (a < b, the plan's
+// steps m_a < .. < m_b), the merged move P -> Q (P: o's pose before m_a, Q: after m_b) after
+// each slot: before the other objects' moves between m_a and m_b, or after any of them. When
+// P = Q the merged move is a null move and goes too.
 std::vector<PlanSimplifier::Candidate> PlanSimplifier::changes(const Plan& plan) {
   std::vector<Candidate> out;
   const std::size_t n = plan.steps.size();
-  const Candidate whole(plan);
+  // The plan without step k (a null move).
   for (std::size_t k = 0; k < n; ++k) {
-    if (!whole.nullMove(plan, k)) continue;
-    Candidate c = whole;
-    c.erase(k, k + 1);
+    const std::size_t o = static_cast<std::size_t>(plan.steps[k].object);
+    if (!approxEqual(plan.arrangements[k][o], plan.arrangements[k + 1][o], kSame)) continue;
+    Candidate c;
+    c.object = static_cast<int>(o);
+    c.removed = 1;
+    for (std::size_t m = 0; m <= n; ++m)
+      if (m != k + 1) c.push(plan, plan.arrangements[m], m);
+    for (std::size_t m = 0; m < n; ++m) {
+      if (m == k) continue;
+      c.source.push_back(m);
+      c.merged.push_back(false);
+    }
     out.push_back(std::move(c));
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    const int object = plan.steps[i].object;
+
+  for (int object = 0; object < static_cast<int>(plan.arrangements[0].size()); ++object) {
     const std::size_t o = static_cast<std::size_t>(object);
-    std::size_t j = i + 1;
-    while (j < n && plan.steps[j].object != object) ++j;
-    if (j == n) continue;
-    // Without move i: o stays where it was before i until move j takes it from there.
-    Candidate first = whole;
-    first.place(o, plan.arrangements[i][o], i + 1, j);
-    first.erase(i, i + 1);  // arrangement i + 1 now equals i
-    if (first.nullMove(plan, j - 1)) first.erase(j - 1, j - 1);
-    out.push_back(std::move(first));
-    // Without move j: move i takes o straight to where j put it.
-    Candidate second = whole;
-    second.place(o, plan.arrangements[j + 1][o], i + 1, j);
-    second.erase(j, j);  // arrangement j now equals j + 1
-    if (second.nullMove(plan, i)) second.erase(i, i + 1);
-    out.push_back(std::move(second));
+    std::vector<std::size_t> moves;
+    for (std::size_t k = 0; k < n; ++k)
+      if (plan.steps[k].object == object) moves.push_back(k);
+    for (std::size_t a = 0; a < moves.size(); ++a) {
+      for (std::size_t b = a + 1; b < moves.size(); ++b) {
+        const std::size_t first = moves[a], last = moves[b];
+        const Pose& from = plan.arrangements[first][o];
+        const Pose& to = plan.arrangements[last + 1][o];
+        const bool null = approxEqual(from, to, kSame);
+        // The other objects' moves between first and last.
+        std::vector<std::size_t> between;
+        for (std::size_t k = first + 1; k < last; ++k)
+          if (plan.steps[k].object != object) between.push_back(k);
+        // slot s: the merged move after the first s of them.
+        const std::size_t slots = null ? 1 : between.size() + 1;
+        for (std::size_t s = 0; s < slots; ++s) {
+          Candidate c;
+          c.object = object;
+          c.removed = static_cast<int>(b - a) + (null ? 1 : 0);
+          for (std::size_t m = 0; m <= first; ++m) {
+            c.push(plan, plan.arrangements[m], m);
+            if (m < first) {
+              c.source.push_back(m);
+              c.merged.push_back(false);
+            }
+          }
+          Arrangement cur = plan.arrangements[first];  // o at `from`
+          for (std::size_t i = 0; i <= between.size(); ++i) {
+            if (i == s && !null) {  // the merged move
+              c.source.push_back(first);
+              c.merged.push_back(true);
+              cur[o] = to;
+              c.push(plan, cur, i < between.size() ? between[i] : last + 1);
+            }
+            if (i == between.size()) break;
+            const std::size_t k = between[i];
+            const std::size_t p = static_cast<std::size_t>(plan.steps[k].object);
+            c.source.push_back(k);
+            c.merged.push_back(false);
+            cur[p] = plan.arrangements[k + 1][p];
+            c.push(plan, cur, i + 1 < between.size() ? between[i + 1] : last + 1);
+          }
+          for (std::size_t m = last + 1; m < n; ++m) {
+            c.source.push_back(m);
+            c.merged.push_back(false);
+            c.push(plan, plan.arrangements[m + 1], m + 1);
+          }
+          out.push_back(std::move(c));
+        }
+      }
+    }
   }
+  // The most moves removed first, then the fewest arrangements changed (fewest checks and
+  // replanned steps, and the likeliest to be valid).
+  std::stable_sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) {
+    if (x.removed != y.removed) return x.removed > y.removed;
+    return x.changes() < y.changes();
+  });
   return out;
 }
 
-std::optional<Plan> PlanSimplifier::realize(const Plan& plan, const Candidate& c) {
-  // The arrangements the change made: collision-free (cheap) first, then stable.
+template <class Stop>
+std::optional<Plan> PlanSimplifier::realize(const Plan& plan, const Candidate& c,
+                                            const Stop& stop) {
   const std::size_t n = c.source.size();
+  // The changed arrangements: collision-free (cheap) first, then stable. Each is its base (a
+  // stable arrangement of the plan) with c.object moved: Stable(base \ o) given Stable(base),
+  // then Stable(α') given Stable(α' \ o) = Stable(base \ o).
   for (std::size_t k = 0; k <= n; ++k) {
-    if (c.changed[k] && !sim_.collisionFree(c.arrangements[k])) return std::nullopt;
+    if (c.changed[k] && !collisionFree(c.arrangements[k])) {
+      ++report_.collide;
+      return std::nullopt;
+    }
   }
   for (std::size_t k = 0; k <= n; ++k) {
-    if (c.changed[k] && !sim_.stable(c.arrangements[k])) return std::nullopt;
+    if (!c.changed[k]) continue;
+    if (!stableWithoutGivenStable(plan.arrangements[c.base[k]], c.object) ||
+        !stableGivenStableWithout(c.arrangements[k], c.object)) {
+      ++report_.unstable;
+      return std::nullopt;
+    }
   }
-  // Stable(α_cur \ o) (= Stable(α_next \ o)) of each step not moving its object out of the same
-  // arrangement as in the plan.
-  std::vector<bool> same_start(n), same(n);
+  // Stable(α_cur \ p) (= Stable(α_next \ p)) of each step moving p out of a changed arrangement
+  // (α_cur is stable now); unchanged ones held in the plan. The merged move picks c.object out
+  // of α_cur, whose version without it is Stable(base \ o), checked above.
+  std::vector<bool> same(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t s = c.source[k];
-    same_start[k] = approxEqual(c.arrangements[k], plan.arrangements[s], kSame);
-    same[k] = same_start[k] && approxEqual(c.arrangements[k + 1], plan.arrangements[s + 1], kSame);
-    if (!same_start[k] &&
-        !sim_.stableWithout(c.arrangements[k], static_cast<int>(c.object(plan, k)))) {
+    same[k] = !c.merged[k] && approxEqual(c.arrangements[k], plan.arrangements[s], kSame) &&
+              approxEqual(c.arrangements[k + 1], plan.arrangements[s + 1], kSame);
+    const int p = plan.steps[s].object;
+    if (c.changed[k] && !c.merged[k] && !stableWithoutGivenStable(c.arrangements[k], p)) {
+      ++report_.unstable;
       return std::nullopt;
     }
   }
 
   // Grasps and motions, in the order of execution: each TRANSIT starts where the arm is.
+  Stopwatch watch(report_.motion_time);
+  const std::size_t plans = motion_.motionPlans();
   Plan out = plan;
   out.arrangements = c.arrangements;
   out.steps.clear();
   const std::vector<double>& start = problem_.robot().start;
   JointVector q =
       Eigen::Map<const Eigen::VectorXd>(start.data(), static_cast<Eigen::Index>(start.size()));
+  auto finish = [&](bool ok) -> std::optional<Plan> {
+    report_.motion_plans += motion_.motionPlans() - plans;
+    if (!ok) {
+      ++report_.no_motion;
+      return std::nullopt;
+    }
+    return out;
+  };
   for (std::size_t k = 0; k < n; ++k) {
-    const int o = static_cast<int>(c.object(plan, k));
+    if (stop()) return finish(false);
+    const PlanStep& old = plan.steps[c.source[k]];
+    const int o = old.object;
     const Arrangement& before = c.arrangements[k];
     std::optional<PlanStep> step;
     if (same[k]) {
       // The same move in the same surroundings: its grasp and TRANSFER stand, and its TRANSIT
       // when the arm comes from where it came from.
-      const PlanStep& old = plan.steps[c.source[k]];
       if ((old.transit.front() - q).cwiseAbs().maxCoeff() <= kSameConf) {
         step = old;
       } else if (std::optional<JointPath> transit =
@@ -148,8 +274,19 @@ std::optional<Plan> PlanSimplifier::realize(const Plan& plan, const Candidate& c
         step = old;
         step->transit = std::move(*transit);
       }
+    } else if (!c.merged[k]) {
+      // The same move in changed surroundings: its own grasp configurations first.
+      std::optional<JointPath> transit = motion_.transit(before, q, old.transfer.front());
+      std::optional<JointPath> transfer;
+      if (transit)
+        transfer =
+            motion_.transfer(before, o, old.grasp, old.transfer.front(), old.transfer.back());
+      if (transfer) {
+        step = PlanStep{o, old.grasp, std::move(*transit), std::move(*transfer)};
+        ++report_.reused_steps;
+      }
     }
-    for (int attempt = 0; attempt < params_.attempts && !step; ++attempt) {
+    for (int attempt = 0; attempt < params_.attempts && !step && !stop(); ++attempt) {
       const Pose& target = c.arrangements[k + 1][static_cast<std::size_t>(o)];
       const std::optional<GraspConfs> confs = motion_.sampleGraspConfs(before, o, target, rng_);
       if (!confs) continue;
@@ -160,21 +297,20 @@ std::optional<Plan> PlanSimplifier::realize(const Plan& plan, const Candidate& c
       if (!transfer) continue;
       step = PlanStep{o, confs->grasp, std::move(*transit), std::move(*transfer)};
     }
-    if (!step) return std::nullopt;
+    if (!step) return finish(false);
     q = step->transfer.back();
     out.steps.push_back(std::move(*step));
   }
-  return out;
+  return finish(true);
 }
 
 Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyReport* report,
                               const std::atomic<bool>* interrupt) {
   const double started = now();
   const std::size_t checks = sim_.stabilityChecks();
-  const std::size_t plans = motion_.motionPlans();
   rng_ = makeRng(seed, kSimplifyStream);
   motion_.reseed(seed);
-  SimplifyReport r;
+  report_ = {};
   auto stop = [&] {
     return (interrupt != nullptr && interrupt->load()) ||
            (params_.time_limit > 0 && now() - started >= params_.time_limit);
@@ -185,24 +321,23 @@ Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyRepo
     changed = false;
     for (const Candidate& c : changes(cur)) {
       if (stop()) {
-        r.stopped = true;
+        report_.stopped = true;
         break;
       }
-      ++r.tried;
-      if (std::optional<Plan> next = realize(cur, c)) {
+      ++report_.tried;
+      if (std::optional<Plan> next = realize(cur, c, stop)) {
         cur = std::move(*next);
-        ++r.kept;
+        ++report_.kept;
         changed = true;
         break;
       }
     }
   }
-  r.time = now() - started;
-  r.stability_checks = sim_.stabilityChecks() - checks;
-  r.motion_plans = motion_.motionPlans() - plans;
+  report_.time = now() - started;
+  report_.stability_checks = sim_.stabilityChecks() - checks;
   cur.stats.length = static_cast<int>(cur.steps.size());
-  cur.stats.simplify_time = r.time;
-  if (report != nullptr) *report = r;
+  cur.stats.simplify_time = report_.time;
+  if (report != nullptr) *report = report_;
   return cur;
 }
 

@@ -5,8 +5,11 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "sast/core/problem.h"
@@ -18,32 +21,54 @@ namespace sast {
 
 /// Parameters of plan simplification.
 struct SimplifyParams {
-  /// SampleGraspConfs + TRANSIT/TRANSFER rounds per replanned step before a change is given up.
+  /// SampleGraspConfs + TRANSIT/TRANSFER rounds per replanned step before a change is given up
+  /// (after the step's own grasp configurations, when it has them, were tried first).
   int attempts = 2;
-  /// s: after this long no further change is tried (the plan so far is kept); 0: no limit.
+  /// s (`sast plan --simplify-time`): after this long no further change is tried and the best
+  /// plan so far (every kept change is valid) is returned; 0: no limit.
   double time_limit = 0;
   /// Motion planning of the replanned steps (as in the search).
   MotionParams motion;
 };
 
-/// What a simplification did.
+/// What a simplification did, and where its time went (s, wall clock of its thread).
 struct SimplifyReport {
-  double time = 0;  ///< s
-  int tried = 0;    ///< changes tried
-  int kept = 0;     ///< changes kept
-  std::size_t stability_checks = 0;
-  std::size_t motion_plans = 0;
+  double time = 0;                   ///< s in all
+  int tried = 0;                     ///< changes tried (candidates)
+  int kept = 0;                      ///< changes kept
+  int collide = 0;                   ///< changes refused by CollisionFree of an arrangement
+  int unstable = 0;                  ///< refused by Stable(α) or Stable(α \ o)
+  int no_motion = 0;                 ///< refused because a step found no grasp or motion
+  double collision_time = 0;         ///< s in CollisionFree
+  double stability_time = 0;         ///< s in Stable()
+  double motion_time = 0;            ///< s in SampleGraspConfs and TRANSIT/TRANSFER planning
+  std::size_t stability_checks = 0;  ///< Stable() calls simulated
+  std::size_t memo_hits = 0;         ///< verdicts (collision, stability) taken from the memo
+  std::size_t motion_plans = 0;      ///< TRANSIT/TRANSFER queries
+  std::size_t reused_steps = 0;      ///< replanned steps whose own pick and place confs served
   bool stopped = false;  ///< stopped by the time limit or the interrupt before nothing changed
 };
 
-/// Shortens solved plans: for an object moved twice in a row (no move of it in between), remove
-/// the first move (the second then starts from the first's start pose) or the second (the first
-/// then goes straight to the second's end pose); remove moves whose pick and place poses are the
-/// same. After each change, every arrangement that changed is checked (collision-free, stable),
-/// every step whose surroundings changed too (Stable(α_cur \ o), Algorithm 3), and the grasps
-/// and TRANSIT/TRANSFER motions of those steps are planned again, as is the TRANSIT of each step
-/// whose predecessor now ends elsewhere; the change is kept only if all of it is valid. Repeats
-/// until no change is kept. One instance per thread (it owns a Simulator and a MotionPlanner).
+/// One line: where the simplification's time went and how its changes fared.
+std::string simplifySummary(const SimplifyReport& report);
+
+/// Shortens solved plans (the paper's three cases and two more):
+/// - a move whose pick and place poses are the same goes;
+/// - moves a..b of one object in a row (no move of it in between; the paper: two of them)
+///   become one from the first's start pose to the last's end pose, executed at any point
+///   between them: where the first was (the paper: without the later moves), where the last
+///   was (the paper: without the earlier ones), or after any of the other objects' moves in
+///   between (re-timing); when the object ends where it started, all of them go (an out-and-back
+///   pair, or longer).
+/// Changes that remove more moves are tried first, then those changing fewer arrangements.
+/// Each changed arrangement α' differs from one of the plan's (stable) α in one object o only:
+/// CollisionFree(α'), then Stable(α \ o) and Stable(α') with the simulator's incremental checks
+/// under their stated preconditions (as the search does), then Stable(α' \ p) for each step
+/// moving p out of a changed arrangement, all memoised per arrangement; then grasps and
+/// TRANSIT/TRANSFER of every step whose arrangements changed, first between the step's own
+/// pick and place configurations, and the TRANSIT of each step whose predecessor now ends
+/// elsewhere. A change is kept only if all of it is valid. Repeats until no change is kept.
+/// One instance per thread (it owns a Simulator and a MotionPlanner).
 class PlanSimplifier {
  public:
   /// Throws InputError when the robot cannot be built from the problem.
@@ -59,14 +84,27 @@ class PlanSimplifier {
   struct Candidate;
   /// The changes to try on `plan`, in the order they are tried.
   static std::vector<Candidate> changes(const Plan& plan);
-  /// `plan` changed to `c`, checked and with its motions planned, or nullopt if invalid.
-  std::optional<Plan> realize(const Plan& plan, const Candidate& c);
+  /// `plan` changed to `c`, checked and with its motions planned, or nullopt if invalid (or if
+  /// `stop()` became true on the way).
+  template <class Stop>
+  std::optional<Plan> realize(const Plan& plan, const Candidate& c, const Stop& stop);
+  /// The memoised verdicts on arrangements; `removed` -1: Stable(α) given Stable(α \ o) of
+  /// the object o that differs from a stable arrangement, else Stable(α \ removed) given
+  /// Stable(α).
+  bool collisionFree(const Arrangement& a);
+  bool stableGivenStableWithout(const Arrangement& a, int o);
+  bool stableWithoutGivenStable(const Arrangement& a, int o);
+
+  using MemoKey = std::pair<int, std::vector<double>>;
+  static MemoKey key(const Arrangement& a, int o);
 
   const Problem problem_;
   SimplifyParams params_;
   Simulator sim_;
   MotionPlanner motion_;
   std::mt19937_64 rng_;
+  SimplifyReport report_;
+  std::map<MemoKey, bool> collision_memo_, stable_memo_, without_memo_;
 };
 
 }  // namespace sast
