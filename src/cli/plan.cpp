@@ -26,6 +26,7 @@ struct PlanOptions {
   std::optional<std::uint64_t> seed;
   double timeout = SastParams{}.time_limit;
   int threads = SamplerParams{}.threads;
+  double simplify_time = SimplifyParams{}.time_limit;
   bool no_simplify = false;
   bool no_motion_checks = false;
   bool uniform_orientations = false;
@@ -46,6 +47,7 @@ int runPlan(const PlanOptions& opts) {
 
   Sast planner(problem, params);
   SastResult result;
+  std::optional<SimplifyReport> simplified;
   {
     const InterruptFlag interrupt;
     {
@@ -58,12 +60,15 @@ int runPlan(const PlanOptions& opts) {
     if (result.status == SastStatus::Solved && !opts.no_simplify) {
       SimplifyParams simplify;
       simplify.motion = params.motion;
+      simplify.time_limit = opts.simplify_time;
+      simplified.emplace();
       result.plan = PlanSimplifier(problem, simplify)
-                        .simplify(result.plan, params.seed, nullptr, interrupt.flag());
+                        .simplify(result.plan, params.seed, &*simplified, interrupt.flag());
     }
   }
 
   std::cerr << "profile: " << profileSummary(result.profile) << "\n";
+  if (simplified) std::cerr << "profile: " << simplifySummary(*simplified) << "\n";
   const PlanStats& stats = result.plan.stats;
   const std::string counts =
       fmt::format("{} nodes, {} stability checks, {} motion plans, seed {}", stats.nodes,
@@ -116,6 +121,11 @@ void addPlan(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--threads", opts->threads, "threads sampling stable arrangements")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--simplify-time", opts->simplify_time,
+                  "simplification time limit (s): the shortest plan found by then is kept "
+                  "(Ctrl-C during simplification keeps it too); 0: until no move can go")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_flag("--no-simplify", opts->no_simplify,
                 "keep the plan as the search found it (default: remove redundant moves, the "
