@@ -43,6 +43,13 @@ std::map<std::string, std::string> runProperties(const BenchRun& run) {
     p["length INTEGER"] = std::to_string(run.stats.length);
     p["simplify time REAL"] = ompl::toString(run.stats.simplify_time);
   }
+  if (run.solved && run.feasible) {
+    p["raw valid BOOLEAN"] = boolean(run.raw_valid);
+    p["valid BOOLEAN"] = boolean(run.valid);
+    p["simplify tried INTEGER"] = std::to_string(run.simplify_tried);
+    p["simplify stability checks INTEGER"] = std::to_string(run.simplify_stability_checks);
+    p["simplify motion plans INTEGER"] = std::to_string(run.simplify_motion_plans);
+  }
   for (const auto& [activity, seconds] : run.profile) {
     p[activity + " time REAL"] = ompl::toString(seconds);
   }
@@ -152,6 +159,7 @@ struct PaperColumn {
   const char *success, *time, *length, *nodes;
   const char *simplify_time, *simplified_length, *improvement;
   const char *feasible_checked, *feasible_unchecked;
+  const char* none = "";  ///< rows the paper does not have
 };
 
 constexpr PaperColumn kPaper[] = {
@@ -253,6 +261,8 @@ const Metric kPlanning[] = {
      &PaperColumn::length},
     {"Num. Nodes", solved, [](const BenchRun& r) { return double(r.stats.nodes); }, 1,
      &PaperColumn::nodes},
+    {"Valid (sast validate, replay)", feasible,
+     [](const BenchRun& r) { return r.raw_valid ? 1.0 : 0.0; }, 2, &PaperColumn::none},
 };
 
 const Metric kSimplification[] = {
@@ -265,6 +275,14 @@ const Metric kSimplification[] = {
        return 100.0 * (r.stats.raw_length - r.stats.length) / r.stats.raw_length;
      },
      1, &PaperColumn::improvement},
+    {"Valid (sast validate, replay)", feasible,
+     [](const BenchRun& r) { return r.valid ? 1.0 : 0.0; }, 2, &PaperColumn::none},
+    {"Changes Tried", feasible, [](const BenchRun& r) { return double(r.simplify_tried); }, 1,
+     &PaperColumn::none},
+    {"Stable() Calls", feasible,
+     [](const BenchRun& r) { return double(r.simplify_stability_checks); }, 1, &PaperColumn::none},
+    {"Motion Plans", feasible, [](const BenchRun& r) { return double(r.simplify_motion_plans); }, 1,
+     &PaperColumn::none},
 };
 
 /// The row of `metric` over the runs of one variant; the paper's value only beside the
@@ -327,7 +345,10 @@ std::string benchSummaryMarkdown(const BenchExperiment& e) {
         "Runs", [&](const std::string& c) { return std::to_string(runsOf(e, c, checks).size()); },
         [checks](const PaperColumn&) { return checks ? "50" : ""; });
     md += "\n## Table I: planning, " + variantName(checks) + "\n\n";
-    md += "Solve time, solution length (moves, before simplification) and nodes: solved runs.\n\n";
+    md +=
+        "Solve time, solution length (moves, before simplification) and nodes: solved runs. "
+        "Valid: share of the solved runs with motions whose plan, as the search found it, "
+        "passes `sast validate` (physics replay included).\n\n";
     md += planning.text();
 
     Table simplification(columns);
@@ -335,7 +356,9 @@ std::string benchSummaryMarkdown(const BenchExperiment& e) {
     md += "\n## Table II: simplification, " + variantName(checks) + "\n\n";
     md +=
         "Over solved runs whose motions are feasible; improvement = share of the moves "
-        "removed.\n\n";
+        "removed; valid: share of simplified plans passing `sast validate` (physics replay "
+        "included); changes tried, Stable() calls and motion plans: the simplification's "
+        "counts per run.\n\n";
     md += simplification.text();
   }
 

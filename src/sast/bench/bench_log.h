@@ -30,6 +30,17 @@ struct BenchRun {
   /// solve_time is the run's "time REAL"; simplify_time, raw_length and length are written for
   /// solved runs only; nodes, stability_checks and motion_plans always.
   PlanStats stats;
+  /// `sast validate`'s verdict, physics replay included, on the search's plan ("raw valid
+  /// BOOLEAN") and on the plan after simplification ("valid BOOLEAN"; the same when not
+  /// simplified): written for feasible runs only.
+  bool raw_valid = false;
+  bool valid = false;
+  /// The simplification's changes tried, Stable() calls and TRANSIT/TRANSFER queries
+  /// ("simplify tried INTEGER", "simplify stability checks INTEGER", "simplify motion plans
+  /// INTEGER"; feasible runs only).
+  int simplify_tried = 0;
+  std::size_t simplify_stability_checks = 0;
+  std::size_t simplify_motion_plans = 0;
   /// Where the time went, s by activity ("stability" becomes "stability time REAL").
   std::vector<std::pair<std::string, double>> profile;
 };

@@ -11,6 +11,7 @@
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
 #include "sast/problems/generators.h"
+#include "sast/validate/validator.h"
 
 namespace sast {
 
@@ -148,14 +149,23 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
           status.elapsed = s.elapsed;
           if (progress) progress(status);
         });
+        BenchRun r;
+        if (result.status == SastStatus::Solved) {
+          r.raw_valid = validatePlan(problem, result.plan).valid;
+          r.valid = r.raw_valid;
+        }
         if (result.status == SastStatus::Solved && params_.simplify) {
           SimplifyParams simplify;
           simplify.motion = params.motion;
+          SimplifyReport report;
           result.plan =
-              PlanSimplifier(problem, simplify).simplify(result.plan, seed, nullptr, interrupt);
+              PlanSimplifier(problem, simplify).simplify(result.plan, seed, &report, interrupt);
+          r.valid = validatePlan(problem, result.plan).valid;
+          r.simplify_tried = report.tried;
+          r.simplify_stability_checks = report.stability_checks;
+          r.simplify_motion_plans = report.motion_plans;
         }
         if (stopped()) break;  // an interrupted run is not recorded
-        BenchRun r;
         r.problem = problem.name();
         r.seed = seed;
         r.status = omplStatus(result.status);
