@@ -3,6 +3,7 @@
 // result checked by the independent validator.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <utility>
 
 #include "support/hand_plan.h"
@@ -55,7 +56,9 @@ void expectValid(const Plan& plan) {
 
 Plan simplify(const Plan& plan, SimplifyReport& report) {
   PlanSimplifier simplifier(problem());
-  return simplifier.simplify(plan, 1, &report);
+  Plan out = simplifier.simplify(plan, 1, &report);
+  std::cout << simplifySummary(report) << "\n";
+  return out;
 }
 
 TEST(Simplify, MergesTwoMovesOfAnObjectInARow) {

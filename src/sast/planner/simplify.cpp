@@ -81,9 +81,9 @@ PlanSimplifier::PlanSimplifier(const Problem& problem, SimplifyParams params)
 
 PlanSimplifier::MemoKey PlanSimplifier::key(const Arrangement& a, int o) {
   MemoKey k{o, {}};
-  k.second.reserve(a.size() * 12);
+  k.second.reserve(a.size() * 16);
   for (const Pose& p : a) {
-    k.second.insert(k.second.end(), p.matrix().data(), p.matrix().data() + 12);
+    k.second.insert(k.second.end(), p.matrix().data(), p.matrix().data() + 16);
   }
   return k;
 }
