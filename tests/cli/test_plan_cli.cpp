@@ -79,6 +79,23 @@ TEST_F(PlanCli, TheSameSeedGivesTheSamePlan) {
   }
 }
 
+TEST_F(PlanCli, SimplifyTimeKeepsTheBestPlanSoFarAndProfilesTheSimplification) {
+  ASSERT_EQ(
+      plan(kData + "swap2.yaml --seed 1 --threads 1 --simplify-time 1e-9 -o " + path("plan.json")),
+      0)
+      << out;
+  std::ifstream err(path("stderr.txt"));
+  std::stringstream ss;
+  ss << err.rdbuf();
+  EXPECT_NE(ss.str().find("profile: simplify time (s): "), std::string::npos) << ss.str();
+  EXPECT_NE(ss.str().find("0 changes tried, 0 kept"), std::string::npos) << ss.str();
+  EXPECT_NE(ss.str().find("stopped early"), std::string::npos) << ss.str();
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  const Plan p = loadPlan(path("plan.json"), problem);
+  EXPECT_EQ(p.stats.length, p.stats.raw_length);  // nothing was tried
+  EXPECT_EQ(plan(kData + "swap2.yaml --simplify-time -1"), 2) << out;
+}
+
 TEST_F(PlanCli, InvalidStartExitsOneWithoutAPlan) {
   Problem::Data d = loadProblem(kData + "swap2.yaml").data();
   d.start[1] = poseFromXyzRpy({0.52, -0.1, 0.025}, {0, 0, 0});
