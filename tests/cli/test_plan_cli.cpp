@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "sast/io/problem_io.h"
 #include "sast/io/plan_io.h"
+#include "sast/io/problem_io.h"
 
 namespace sast {
 namespace {

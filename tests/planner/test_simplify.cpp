@@ -6,11 +6,11 @@
 #include <iostream>
 #include <utility>
 
-#include "support/hand_plan.h"
 #include "sast/io/problem_io.h"
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
 #include "sast/validate/validator.h"
+#include "support/hand_plan.h"
 
 namespace sast {
 namespace {

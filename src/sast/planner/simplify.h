@@ -12,9 +12,9 @@
 #include <utility>
 #include <vector>
 
+#include "sast/core/plan.h"
 #include "sast/core/problem.h"
 #include "sast/motion/motion_planner.h"
-#include "sast/core/plan.h"
 #include "sast/sim/simulator.h"
 
 namespace sast {
