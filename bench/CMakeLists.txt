@@ -11,3 +11,9 @@ target_compile_options(bench_sim PRIVATE -Wall -Wextra)
 add_executable(sim_agreement sim_agreement.cpp)
 target_link_libraries(sim_agreement PRIVATE sast::sast)
 target_compile_options(sim_agreement PRIVATE -Wall -Wextra)
+
+# IK per successful solve: built-in Panda, URDF arms in closed form and generic (docs/robot.md).
+add_executable(bench_ik bench_ik.cpp)
+target_link_libraries(bench_ik PRIVATE sast::sast benchmark::benchmark)
+target_compile_options(bench_ik PRIVATE -Wall -Wextra)
+target_compile_definitions(bench_ik PRIVATE SAST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")

@@ -55,8 +55,8 @@ TEST(UrdfRobot, LoadsJointsLimitsAndGeometry) {
       mesh_box = s.kind == LinkShape::Box &&
                  (s.size - Eigen::Vector3d(0.04, 0.08, 0.02)).norm() < 1e-6 &&
                  (s.pose.translation() - Eigen::Vector3d(0, 0, 0.98)).norm() < 1e-6;
-    if (s.link == "finger")  // the unplanned prismatic joint rests at its limit nearest to 0
-      finger = (s.pose.translation() - Eigen::Vector3d(0, 0.035, 1.01)).norm() < 1e-9;
+    if (s.link == "finger")  // the finger joint below the TCP link: open (its upper limit)
+      finger = (s.pose.translation() - Eigen::Vector3d(0, 0.065, 1.01)).norm() < 1e-9;
   }
   EXPECT_EQ(kinds[LinkShape::Sphere], 1);
   EXPECT_EQ(kinds[LinkShape::Cylinder], 5);

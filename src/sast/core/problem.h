@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,21 +46,32 @@ struct Object {
 
 /// Parallel-jaw gripper of a URDF robot.
 struct GripperSpec {
-  double max_opening = 0.08;   ///< m, widest graspable object width
+  /// m, widest graspable object width; 0 (a problem file without gripper.max_opening): the
+  /// opening the finger joints' limits give, 0.08 for a robot without finger joints.
+  double max_opening = 0.08;
   double finger_depth = 0.04;  ///< m, how far the fingers reach past the TCP towards the palm
 };
 
 /// The robot section of a problem file. Either `model` names a built-in robot ("panda"), or
 /// `urdf` is set (absolute path) together with arm_joints and tcp_link.
 struct RobotSpec {
-  std::string model;                        ///< built-in model name, empty for a URDF robot
-  std::string urdf;                         ///< absolute path to a URDF file, empty for a model
-  std::vector<std::string> arm_joints;      ///< planned joints, in order (URDF robots)
-  std::string tcp_link;                     ///< link whose frame is the grasp frame (URDF)
-  Pose tcp_offset = Pose::Identity();       ///< TCP relative to tcp_link (URDF)
-  std::optional<GripperSpec> gripper;       ///< gripper geometry (URDF); built-ins know theirs
-  Pose base = Pose::Identity();             ///< robot base pose in the world
-  std::vector<double> start;                ///< q_start, one value per arm joint
+  std::string model;                    ///< built-in model name, empty for a URDF robot
+  std::string urdf;                     ///< absolute path to a URDF file, empty for a model
+  std::vector<std::string> arm_joints;  ///< planned joints, in order (URDF robots)
+  std::string tcp_link;                 ///< link whose frame is the grasp frame (URDF)
+  Pose tcp_offset = Pose::Identity();   ///< TCP relative to tcp_link (URDF)
+  std::optional<GripperSpec> gripper;   ///< gripper geometry (URDF); built-ins know theirs
+  /// Finger joints (URDF); empty: found below the hand that carries tcp_link. Their mimic joints
+  /// follow them.
+  std::vector<std::string> fingers;
+  std::string srdf;  ///< absolute path to an SRDF file whose disable_collisions apply, or empty
+  /// package:// package directories (absolute paths) given in the problem file, by name.
+  std::map<std::string, std::string> packages;
+  /// Folder of the problem file, searched for package:// packages after the URDF's ancestors
+  /// (empty: not searched).
+  std::string problem_dir;
+  Pose base = Pose::Identity();  ///< robot base pose in the world
+  std::vector<double> start;     ///< q_start, one value per arm joint
 };
 
 /// Physics parameters of the embedded simulator; the defaults are those of the problem file.

@@ -142,20 +142,25 @@ Shape readShape(const Reader& r) {
 }
 
 RobotSpec readRobot(const Reader& r, const fs::path& base_dir) {
-  r.allowKeys(
-      {"model", "urdf", "arm_joints", "tcp_link", "tcp_offset", "gripper", "base", "start"});
+  r.allowKeys({"model", "urdf", "arm_joints", "tcp_link", "tcp_offset", "gripper", "fingers",
+               "srdf", "packages", "base", "start"});
   RobotSpec spec;
   if (r.has("model") == r.has("urdf")) r.fail("give exactly one of model or urdf");
   if (r.has("model")) {
     spec.model = r.child("model").string();
     if (spec.model != "panda")
       r.child("model").fail("unknown built-in model '" + spec.model + "' (known: panda)");
-    for (const char* key : {"arm_joints", "tcp_link", "tcp_offset", "gripper"})
+    for (const char* key :
+         {"arm_joints", "tcp_link", "tcp_offset", "gripper", "fingers", "srdf", "packages"})
       if (r.has(key)) r.child(key).fail("only for urdf robots");
   } else {
     const std::string urdf = r.child("urdf").string();
     if (urdf.empty()) r.child("urdf").fail("must not be empty");
-    spec.urdf = fs::path(urdf).is_absolute() ? urdf : (base_dir / urdf).lexically_normal().string();
+    const auto absolute = [&](const std::string& path) {
+      return fs::path(path).is_absolute() ? path : (base_dir / path).lexically_normal().string();
+    };
+    spec.urdf = absolute(urdf);
+    spec.problem_dir = base_dir.empty() ? fs::current_path().string() : base_dir.string();
     spec.arm_joints = r.required("arm_joints").strings();
     if (spec.arm_joints.empty()) r.child("arm_joints").fail("must not be empty");
     spec.tcp_link = r.required("tcp_link").string();
@@ -164,11 +169,30 @@ RobotSpec readRobot(const Reader& r, const fs::path& base_dir) {
       const Reader g = r.child("gripper");
       g.allowKeys({"max_opening", "finger_depth"});
       GripperSpec gs;
-      if (g.has("max_opening")) gs.max_opening = g.child("max_opening").number();
+      gs.max_opening = 0;  // unset: from the finger joints' limits
+      if (g.has("max_opening")) {
+        gs.max_opening = g.child("max_opening").number();
+        if (!(gs.max_opening > 0)) g.child("max_opening").fail("must be positive");
+      }
       if (g.has("finger_depth")) gs.finger_depth = g.child("finger_depth").number();
-      if (!(gs.max_opening > 0)) g.child("max_opening").fail("must be positive");
       if (!(gs.finger_depth > 0)) g.child("finger_depth").fail("must be positive");
       spec.gripper = gs;
+    }
+    if (r.has("fingers")) spec.fingers = r.child("fingers").strings();
+    if (r.has("srdf")) {
+      const std::string srdf = r.child("srdf").string();
+      if (srdf.empty()) r.child("srdf").fail("must not be empty");
+      spec.srdf = absolute(srdf);
+    }
+    if (r.has("packages")) {
+      const Reader packages = r.child("packages");
+      packages.requireMap();
+      for (const auto& kv : packages.node()) {
+        const std::string name = kv.first.as<std::string>();
+        const std::string dir = packages.child(name).string();
+        if (dir.empty()) packages.child(name).fail("must not be empty");
+        spec.packages[name] = absolute(dir);
+      }
     }
   }
   if (r.has("base")) spec.base = readPose(r.child("base"));
@@ -346,9 +370,17 @@ std::string problemToYaml(const Problem& p) {
     e << YAML::Key << "tcp_offset" << YAML::Value;
     emitPose(e, r.tcp_offset);
     if (r.gripper) {
-      e << YAML::Key << "gripper" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-        << "max_opening" << YAML::Value << r.gripper->max_opening << YAML::Key << "finger_depth"
-        << YAML::Value << r.gripper->finger_depth << YAML::EndMap;
+      e << YAML::Key << "gripper" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      if (r.gripper->max_opening > 0)
+        e << YAML::Key << "max_opening" << YAML::Value << r.gripper->max_opening;
+      e << YAML::Key << "finger_depth" << YAML::Value << r.gripper->finger_depth << YAML::EndMap;
+    }
+    if (!r.fingers.empty()) e << YAML::Key << "fingers" << YAML::Value << YAML::Flow << r.fingers;
+    if (!r.srdf.empty()) e << YAML::Key << "srdf" << YAML::Value << r.srdf;
+    if (!r.packages.empty()) {
+      e << YAML::Key << "packages" << YAML::Value << YAML::BeginMap;
+      for (const auto& [name, dir] : r.packages) e << YAML::Key << name << YAML::Value << dir;
+      e << YAML::EndMap;
     }
   }
   e << YAML::Key << "base" << YAML::Value;

@@ -121,6 +121,7 @@ struct CollisionScene::Impl {
       f->setShape(makeShape(obj.shape));
       add(f.get(), {Entry::Object, static_cast<int>(i), obj.name});
       objects.push_back(f);
+      shapes.push_back(obj.shape);
       auto h = std::make_shared<SimpleFrame>(robot.tcpBody(), "held " + obj.name);
       h->setShape(makeShape(obj.shape));
       add(h.get(), {Entry::Held, static_cast<int>(i), "held " + obj.name});
@@ -272,6 +273,7 @@ struct CollisionScene::Impl {
   std::unordered_map<const dart::dynamics::ShapeFrame*, std::size_t> index;
   std::vector<std::shared_ptr<SimpleFrame>> frames;  // obstacles and capsule replacements
   std::vector<std::shared_ptr<SimpleFrame>> objects, held_frames;
+  std::vector<Shape> shapes;                    // of the objects
   std::vector<std::vector<bool>> self_checked;  // by rigid part
   std::vector<std::vector<bool>> mount;         // by rigid part and obstacle: never checked
   std::size_t obstacles = 0;
@@ -304,6 +306,10 @@ void CollisionScene::setHeld(int o, const Pose& grasp) {
   if (o < -1 || o >= static_cast<int>(impl_->objects.size()))
     throw InputError("held object: index " + std::to_string(o) + " out of range");
   impl_->held = o;
+  // The fingers: open (at the maximum) with an empty hand, closed to the object's width while
+  // holding it.
+  impl_->robot.setFingerOpening(o >= 0 ? impl_->robot.graspWidth(impl_->shapes[o], grasp)
+                                       : impl_->robot.gripper().max_opening);
   impl_->held_offset = impl_->robot.tcpOffset() * grasp.inverse();
 }
 

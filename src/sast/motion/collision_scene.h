@@ -36,7 +36,8 @@ class CollisionScene {
   /// Poses every object; sizes must match the problem's objects (else InputError).
   void setArrangement(const Arrangement& a);
   /// Attaches object `o` to the TCP at `grasp` (TCP pose in the object's frame) and removes its
-  /// copy in the world; o = -1 releases it (TRANSIT).
+  /// copy in the world, closing the fingers to its width (Robot::graspWidth); o = -1 releases
+  /// it and opens the fingers fully (TRANSIT).
   void setHeld(int o, const Pose& grasp = Pose::Identity());
   /// Whether the held object gets its resting-contact allowance (raised by held_tolerance, the
   /// default) or is checked where it is (TRANSFER's free part, clear of every support).

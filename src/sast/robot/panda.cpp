@@ -116,6 +116,14 @@ Pose flangeInTcp() {
   return (hand * tcpInHand()).inverse();
 }
 
+Pose jointOrigin(int i) { return poseFromXyzRpy(kJointOrigins[i].xyz, kJointOrigins[i].rpy); }
+
+Pose flangeInLink7() {
+  Pose t = Pose::Identity();
+  t.translation() = Vec3(0, 0, kDFlange);
+  return t;
+}
+
 dart::dynamics::SkeletonPtr makeSkeleton(const Pose& base) {
   auto skel = dart::dynamics::Skeleton::create("panda");
   BodyNode* link = addWeld(skel, nullptr, "panda_base_joint", "panda_link0", base);
@@ -125,7 +133,7 @@ dart::dynamics::SkeletonPtr makeSkeleton(const Pose& base) {
     dart::dynamics::RevoluteJoint::Properties props;
     props.mName = "panda_joint" + std::to_string(i + 1);
     props.mAxis = Vec3::UnitZ();
-    props.mT_ParentBodyToJoint = poseFromXyzRpy(kJointOrigins[i].xyz, kJointOrigins[i].rpy);
+    props.mT_ParentBodyToJoint = jointOrigin(i);
     props.mPositionLowerLimits[0] = kLower[i];
     props.mPositionUpperLimits[0] = kUpper[i];
     BodyNode::Properties body_props;
@@ -152,8 +160,7 @@ dart::dynamics::SkeletonPtr makeSkeleton(const Pose& base) {
   // turned by kHandYaw. It is welded straight to link 7, without the shapeless link 8 between, so
   // that hand and link 7 are adjacent bodies (their capsules overlap; self-collision checks
   // that skip adjacent bodies must skip them).
-  Pose hand_mount = Pose::Identity();
-  hand_mount.translation() = Vec3(0, 0, kDFlange);
+  Pose hand_mount = flangeInLink7();
   hand_mount.linear() = rotZ(kHandYaw);
   BodyNode* hand = addWeld(skel, body(7), "panda_hand_joint", kTcpLink, hand_mount);
   // The palm: franka_description's first hand capsule. Its second one (at z = 0.10) encloses the

@@ -40,6 +40,13 @@ Pose tcpInHand();
 /// The flange (panda_link8) relative to the TCP: the inverse of the hand mounting and TCP offset.
 Pose flangeInTcp();
 
+/// The origin of joint i (0-based) in the frame of link i (franka_description); every joint
+/// turns about its z axis.
+Pose jointOrigin(int i);
+
+/// The flange (panda_link8) in the frame of link 7.
+Pose flangeInLink7();
+
 /// Builds the arm + hand skeleton; `base` places panda_link0 in the world.
 dart::dynamics::SkeletonPtr makeSkeleton(const Pose& base);
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sast/robot/robot.h"
 
+#include <tinyxml2.h>
+
 #include <algorithm>
 #include <cmath>
 #include <dart/collision/CollisionFilter.hpp>
@@ -10,17 +12,24 @@
 #include <dart/dynamics/CylinderShape.hpp>
 #include <dart/dynamics/DegreeOfFreedom.hpp>
 #include <dart/dynamics/Joint.hpp>
+#include <dart/dynamics/PrismaticJoint.hpp>
+#include <dart/dynamics/RevoluteJoint.hpp>
 #include <dart/dynamics/ShapeNode.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 #include <dart/dynamics/SphereShape.hpp>
 #include <dart/utils/urdf/DartLoader.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
 
 #include "sast/core/error.h"
 #include "sast/robot/panda.h"
 
 namespace sast {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -32,16 +41,73 @@ std::string listNames(const std::vector<std::string>& names) {
   return s;
 }
 
+// Whether `dir` is the directory of ROS package `name`: named so, or holding a package.xml
+// whose <name> is `name`.
+bool isPackage(const fs::path& dir, const std::string& name) {
+  if (dir.filename() == name) return true;
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile((dir / "package.xml").c_str()) != tinyxml2::XML_SUCCESS) return false;
+  const auto* root = doc.FirstChildElement("package");
+  const auto* element = root ? root->FirstChildElement("name") : nullptr;
+  return element && element->GetText() && name == element->GetText();
+}
+
+// The directory of package `name`, as ROS users expect it: robot.packages; else, walking up
+// from the URDF's folder, a folder that is the package (named so, or its package.xml names it)
+// or that has the package as a subfolder; else the problem file's folder, likewise. Empty when
+// none is found.
+fs::path findPackage(const std::string& name, const RobotSpec& spec) {
+  if (auto it = spec.packages.find(name); it != spec.packages.end()) return it->second;
+  std::error_code ec;
+  const auto in = [&](const fs::path& dir) -> fs::path {
+    if (isPackage(dir, name)) return dir;
+    if (fs::is_directory(dir / name, ec)) return dir / name;
+    return {};
+  };
+  for (fs::path dir = fs::absolute(spec.urdf).parent_path();; dir = dir.parent_path()) {
+    if (fs::path found = in(dir); !found.empty()) return found;
+    if (dir == dir.parent_path()) break;
+  }
+  if (!spec.problem_dir.empty()) return in(spec.problem_dir);
+  return {};
+}
+
+// Registers the directory of every package the URDF's package:// URIs name with `loader`;
+// throws InputError naming the first URI that does not lead to a file.
+void resolvePackages(const RobotSpec& spec, const std::string& text,
+                     dart::utils::DartLoader& loader) {
+  static const std::regex uri(R"(package://([^/\s"'<>]+)/([^\s"'<>]*))");
+  std::map<std::string, fs::path> dirs;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), uri); it != std::sregex_iterator();
+       ++it) {
+    const std::string name = (*it)[1], rest = (*it)[2];
+    auto [entry, fresh] = dirs.emplace(name, fs::path());
+    if (fresh) entry->second = findPackage(name, spec);
+    const std::string where = spec.urdf + ": cannot resolve '" + it->str() + "': ";
+    if (entry->second.empty())
+      throw InputError(where + "no package '" + name +
+                       "' above the URDF or in the problem file's folder (give robot.packages)");
+    std::error_code ec;
+    if (!fs::is_regular_file(entry->second / rest, ec))
+      throw InputError(where + "no file " + (entry->second / rest).string());
+  }
+  for (const auto& [name, dir] : dirs) loader.addPackageDirectory(name, dir.string());
+}
+
 // Loads spec.urdf through DART's URDF loader with a fixed root, placed at spec.base.
 dart::dynamics::SkeletonPtr loadUrdf(const RobotSpec& spec) {
   const std::string& path = spec.urdf;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec) || !std::ifstream(path).good())
+  std::ifstream file(path);
+  if (!fs::is_regular_file(path, ec) || !file.good())
     throw InputError("robot.urdf: cannot read URDF file '" + path + "'");
+  std::stringstream text;
+  text << file.rdbuf();
   dart::utils::DartLoader::Options options;
   options.mDefaultRootJointType = dart::utils::DartLoader::RootJointType::FIXED;
   dart::utils::DartLoader loader(options);
-  const std::string abs = std::filesystem::absolute(path).lexically_normal().string();
+  resolvePackages(spec, text.str(), loader);
+  const std::string abs = fs::absolute(path).lexically_normal().string();
   dart::dynamics::SkeletonPtr skel = loader.parseSkeleton(dart::common::Uri::createFromPath(abs));
   if (!skel) throw InputError(path + ": not a URDF robot DART can load (see the messages above)");
   dart::dynamics::Joint* root = skel->getRootJoint();
@@ -70,12 +136,16 @@ Robot::Robot(const RobotSpec& spec, RobotParams params) : spec_(spec), params_(p
     tcp_offset_ = panda::tcpInHand();
     for (int i = 0; i < panda::kDof; ++i)
       spec_.arm_joints.push_back("panda_joint" + std::to_string(i + 1));
+    never_colliding_ = {{"panda_link1", "panda_link3"}};
+    panda_chain_ = true;
+    panda_base_ = spec.base;
+    panda_flange_in_tcp_ = panda::flangeInTcp();
   } else if (!spec.model.empty()) {
     throw InputError("robot.model: unknown built-in model '" + spec.model + "' (known: panda)");
   } else {
     if (spec.urdf.empty()) throw InputError("robot: give a built-in model or a urdf file");
     skel_ = loadUrdf(spec);
-    gripper_ = spec.gripper.value_or(GripperSpec{});
+    gripper_ = spec.gripper.value_or(GripperSpec{0.0, GripperSpec{}.finger_depth});
     tcp_link_ = spec.tcp_link;
     tcp_offset_ = spec.tcp_offset;
     if (!skel_->getBodyNode(tcp_link_)) {
@@ -104,7 +174,7 @@ Robot::Robot(const RobotSpec& spec, RobotParams params) : spec_(spec), params_(p
       if (std::count(spec.arm_joints.begin(), spec.arm_joints.end(), name) > 1)
         throw InputError(key + "joint '" + name + "' is listed twice");
     }
-    // Joints that are not planned (fingers, ...) rest at 0, or their limit nearest to 0.
+    // Joints that are not planned rest at 0, or their limit nearest to 0 (fingers: open, below).
     for (std::size_t i = 0; i < skel_->getNumDofs(); ++i) {
       auto* dof = skel_->getDof(i);
       dof->setPosition(std::clamp(0.0, dof->getPositionLowerLimit(), dof->getPositionUpperLimit()));
@@ -129,6 +199,13 @@ Robot::Robot(const RobotSpec& spec, RobotParams params) : spec_(spec), params_(p
   if (!spec.start.empty() && spec.start.size() != dof())
     throw InputError("robot.start: expected " + std::to_string(dof()) + " joint values, got " +
                      std::to_string(spec.start.size()));
+  if (!panda_) {
+    findFingers();
+    readSrdf();
+    findChain();
+  }
+  findHand();
+  setFingerOpening(gripper_.max_opening);
 }
 
 Robot::Robot(const Robot& other)
@@ -141,7 +218,18 @@ Robot::Robot(const Robot& other)
       lower_(other.lower_),
       upper_(other.upper_),
       tcp_link_(other.tcp_link_),
-      tcp_offset_(other.tcp_offset_) {
+      tcp_offset_(other.tcp_offset_),
+      fingers_(other.fingers_),
+      finger_span_(other.finger_span_),
+      finger_names_(other.finger_names_),
+      hand_bodies_(other.hand_bodies_),
+      never_colliding_(other.never_colliding_),
+      chain_(other.chain_),
+      chain_order_(other.chain_order_),
+      chain_tcp_(other.chain_tcp_),
+      panda_chain_(other.panda_chain_),
+      panda_base_(other.panda_base_),
+      panda_flange_in_tcp_(other.panda_flange_in_tcp_) {
   bindSkeleton();
 }
 
@@ -193,8 +281,197 @@ std::shared_ptr<dart::collision::BodyNodeCollisionFilter> Robot::selfCollisionFi
 
 std::vector<std::pair<const dart::dynamics::BodyNode*, const dart::dynamics::BodyNode*>>
 Robot::neverCollidingPairs() const {
-  if (!panda_) return {};
-  return {{skel_->getBodyNode("panda_link1"), skel_->getBodyNode("panda_link3")}};
+  std::vector<std::pair<const dart::dynamics::BodyNode*, const dart::dynamics::BodyNode*>> out;
+  for (const auto& [a, b] : never_colliding_)
+    out.emplace_back(skel_->getBodyNode(a), skel_->getBodyNode(b));
+  return out;
+}
+
+void Robot::findHand() {
+  // The hand: the nearest body at or rigidly above the TCP link that carries a finger joint
+  // (the TCP body itself without fingers), and everything below it.
+  const dart::dynamics::BodyNode* hand = tcp_body_;
+  for (const auto* b = tcp_body_; b; b = b->getParentBodyNode()) {
+    bool carries = false;
+    for (std::size_t j = 0; j < b->getNumChildJoints(); ++j)
+      carries = carries || std::count(finger_names_.begin(), finger_names_.end(),
+                                      b->getChildJoint(j)->getName()) > 0;
+    if (carries) {
+      hand = b;
+      break;
+    }
+    if (b->getParentJoint()->getNumDofs() > 0) break;
+  }
+  std::vector<const dart::dynamics::BodyNode*> open{hand};
+  hand_bodies_.clear();
+  while (!open.empty()) {
+    const auto* b = open.back();
+    open.pop_back();
+    hand_bodies_.push_back(b->getName());
+    for (std::size_t c = 0; c < b->getNumChildBodyNodes(); ++c)
+      open.push_back(b->getChildBodyNode(c));
+  }
+}
+
+namespace {
+
+// A point that moves with `body`: the mean of its collision shapes' bounding-box centres (its
+// origin without shapes), in the world.
+Eigen::Vector3d bodyPoint(const dart::dynamics::BodyNode* body) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const auto* node : body->getShapeNodesWith<dart::dynamics::CollisionAspect>()) {
+    sum += node->getWorldTransform() * node->getShape()->getBoundingBox().computeCenter();
+    ++n;
+  }
+  return n ? Eigen::Vector3d(sum / n) : Eigen::Vector3d(body->getWorldTransform().translation());
+}
+
+}  // namespace
+
+void Robot::findFingers() {
+  const auto isArm = [&](const dart::dynamics::Joint* j) {
+    return std::count(spec_.arm_joints.begin(), spec_.arm_joints.end(), j->getName()) > 0;
+  };
+  std::vector<const dart::dynamics::Joint*> driven;
+  for (std::size_t i = 0; i < spec_.fingers.size(); ++i) {
+    const std::string key = spec_.urdf + ": robot.fingers[" + std::to_string(i) + "]: ";
+    const auto* j = skel_->getJoint(spec_.fingers[i]);
+    if (!j) throw InputError(key + "no joint '" + spec_.fingers[i] + "'");
+    if (j->getNumDofs() != 1 || isArm(j))
+      throw InputError(key + "joint '" + j->getName() +
+                       "' is not a revolute or prismatic joint outside arm_joints");
+    driven.push_back(j);
+  }
+  if (spec_.fingers.empty()) {
+    // Found automatically: the movable joints that are not arm joints, below the nearest body
+    // at or rigidly above the TCP link that has any (Panda: the hand, whose child the TCP link
+    // panda_grasptarget is, beside the fingers).
+    for (const auto* b = tcp_body_; b && driven.empty(); b = b->getParentBodyNode()) {
+      for (std::size_t c = 0; c < b->getNumChildJoints(); ++c) {
+        const auto* j = b->getChildJoint(c);
+        if (j->getNumDofs() == 1 && !isArm(j)) driven.push_back(j);
+      }
+      if (b->getParentJoint()->getNumDofs() > 0) break;
+    }
+  }
+  // A mimic joint follows its driver: drop mimics from the driven set, add every mimic joint of
+  // a driven one.
+  const auto mimics = [](const dart::dynamics::Joint* j) {
+    return j->getActuatorType() == dart::dynamics::Joint::MIMIC && j->getMimicJoint();
+  };
+  std::vector<const dart::dynamics::Joint*> all;
+  for (const auto* j : driven)
+    if (!mimics(j)) all.push_back(j);
+  const std::size_t n_driven = all.size();
+  for (std::size_t i = 0; i < skel_->getNumJoints(); ++i) {
+    const auto* j = skel_->getJoint(i);
+    if (j->getNumDofs() == 1 && mimics(j) &&
+        std::count(all.begin(), all.begin() + n_driven, j->getMimicJoint()))
+      all.push_back(j);
+  }
+  // Closed: the limit of each driven joint at which its finger is nearer the TCP's closing (y)
+  // axis... measured as the finger's offset along y; the opening is the sum of the fingers'
+  // travel along y from closed to open.
+  const auto limits = [&](const dart::dynamics::Joint* j) {
+    const auto* d = j->getDof(0);
+    if (!std::isfinite(d->getPositionLowerLimit()) || !std::isfinite(d->getPositionUpperLimit()))
+      throw InputError(spec_.urdf + ": finger joint '" + j->getName() + "' needs finite limits");
+    return std::make_pair(d->getPositionLowerLimit(), d->getPositionUpperLimit());
+  };
+  const auto offsetAlongY = [&](const dart::dynamics::Joint* j) {
+    const Pose tcp = tcp_body_->getWorldTransform() * tcp_offset_;
+    return (tcp.inverse() * bodyPoint(j->getChildBodyNode())).y();
+  };
+  fingers_.clear();
+  finger_names_.clear();
+  for (std::size_t i = 0; i < n_driven; ++i) {
+    auto* d = skel_->getDof(all[i]->getDof(0)->getIndexInSkeleton());
+    const auto [lo, hi] = limits(all[i]);
+    d->setPosition(lo);
+    const double y_lo = offsetAlongY(all[i]);
+    d->setPosition(hi);
+    const double y_hi = offsetAlongY(all[i]);
+    const bool lo_closed = std::abs(y_lo) <= std::abs(y_hi);
+    fingers_.push_back({d->getIndexInSkeleton(), lo_closed ? lo : hi, lo_closed ? hi : lo});
+    finger_names_.push_back(all[i]->getName());
+  }
+  for (std::size_t i = n_driven; i < all.size(); ++i) {
+    const auto* j = all[i];
+    std::size_t k = 0;
+    while (all[k] != j->getMimicJoint()) ++k;
+    const double m = j->getMimicMultiplier(), o = j->getMimicOffset();
+    limits(j);
+    fingers_.push_back(
+        {j->getDof(0)->getIndexInSkeleton(), m * fingers_[k].closed + o, m * fingers_[k].open + o});
+    finger_names_.push_back(j->getName());
+  }
+  // The opening the limits give: the fingers' travel along y from closed to open.
+  const auto place = [&](double s) {
+    for (const Finger& f : fingers_) skel_->setPosition(f.dof, f.closed + s * (f.open - f.closed));
+  };
+  double span = 0;
+  std::vector<double> closed_y;
+  place(0);
+  for (const auto* j : all) closed_y.push_back(offsetAlongY(j));
+  place(1);
+  for (std::size_t i = 0; i < all.size(); ++i) span += std::abs(offsetAlongY(all[i]) - closed_y[i]);
+  finger_span_ = span;
+  if (!(gripper_.max_opening > 0))
+    gripper_.max_opening = span > 0 ? span : GripperSpec{}.max_opening;
+}
+
+std::vector<std::pair<std::size_t, double>> Robot::fingerPositions(double width) const {
+  std::vector<std::pair<std::size_t, double>> out;
+  const double s = finger_span_ > 0 ? std::clamp(width / finger_span_, 0.0, 1.0) : 1.0;
+  for (const Finger& f : fingers_) out.emplace_back(f.dof, f.closed + s * (f.open - f.closed));
+  return out;
+}
+
+void Robot::setFingerOpening(double width) {
+  for (const auto& [dof, value] : fingerPositions(width)) skel_->setPosition(dof, value);
+}
+
+double Robot::graspWidth(const Shape& shape, const Pose& grasp) const {
+  const Eigen::Vector3d y = grasp.linear().col(1);
+  double w = 0;
+  switch (shape.type) {
+    case Shape::Type::Box:
+      w = y.cwiseAbs().dot(shape.size);
+      break;
+    case Shape::Type::Sphere:
+      w = 2 * shape.radius;
+      break;
+    case Shape::Type::Cylinder:
+      w = std::abs(y.z()) * shape.length +
+          2 * shape.radius * std::sqrt(std::max(0.0, 1 - y.z() * y.z()));
+      break;
+  }
+  return std::min(w, gripper_.max_opening);
+}
+
+void Robot::readSrdf() {
+  if (spec_.srdf.empty()) return;
+  const std::string where = "robot.srdf: " + spec_.srdf + ": ";
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(spec_.srdf.c_str()) != tinyxml2::XML_SUCCESS)
+    throw InputError(where + "cannot read it as XML (" +
+                     std::string(doc.ErrorStr() ? doc.ErrorStr() : "unknown error") + ")");
+  const auto* root = doc.FirstChildElement("robot");
+  if (!root) throw InputError(where + "no <robot> element");
+  for (const auto* e = root->FirstChildElement("disable_collisions"); e;
+       e = e->NextSiblingElement("disable_collisions")) {
+    const char* a = e->Attribute("link1");
+    const char* b = e->Attribute("link2");
+    if (!a || !b)
+      throw InputError(where + "line " + std::to_string(e->GetLineNum()) +
+                       ": disable_collisions needs link1 and link2");
+    for (const char* link : {a, b})
+      if (!skel_->getBodyNode(link))
+        throw InputError(where + "line " + std::to_string(e->GetLineNum()) + ": no link '" + link +
+                         "' in " + spec_.urdf);
+    never_colliding_.emplace_back(a, b);
+  }
 }
 
 std::vector<LinkShape> Robot::linkShapes(const JointVector& q) {
@@ -236,7 +513,8 @@ std::vector<LinkShape> Robot::linkShapes(const JointVector& q) {
 std::vector<JointVector> Robot::inverseKinematics(const Pose& tcp_world, std::mt19937_64& rng,
                                                   int max_solutions) {
   if (max_solutions <= 0 || !tcp_world.matrix().allFinite()) return {};
-  return panda_ ? pandaIk(tcp_world, rng, max_solutions) : numericIk(tcp_world, rng, max_solutions);
+  return panda_chain_ ? pandaIk(tcp_world, rng, max_solutions)
+                      : numericIk(tcp_world, rng, max_solutions);
 }
 
 namespace {
@@ -261,13 +539,13 @@ bool acceptSolution(Robot& robot, const JointVector& q, const Pose& target,
 
 std::vector<JointVector> Robot::pandaIk(const Pose& tcp_world, std::mt19937_64& rng,
                                         int max_solutions) {
-  const Pose flange = spec_.base.inverse() * tcp_world * panda::flangeInTcp();
+  const Pose flange = panda_base_.inverse() * tcp_world * panda_flange_in_tcp_;
   const int n = std::max(1, params_.panda_q7_samples);
   std::vector<int> bins(n);
   for (int i = 0; i < n; ++i) bins[i] = i;
   std::shuffle(bins.begin(), bins.end(), rng);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double lo = panda::kLower[6], span = panda::kUpper[6] - panda::kLower[6];
+  const double lo = lower_[6], span = upper_[6] - lower_[6];
   std::vector<JointVector> solutions;
   for (int bin : bins) {
     const double q7 = lo + span * (bin + unit(rng)) / n;
@@ -279,29 +557,118 @@ std::vector<JointVector> Robot::pandaIk(const Pose& tcp_world, std::mt19937_64& 
   return solutions;
 }
 
+void Robot::findChain() {
+  // The path from the TCP body up to the root: every arm joint on it, in base-to-tip order, and
+  // only joints that are fixed, arm joints or at rest between them.
+  std::vector<const dart::dynamics::Joint*> path;
+  for (const auto* b = tcp_body_; b; b = b->getParentBodyNode())
+    if (std::count(spec_.arm_joints.begin(), spec_.arm_joints.end(),
+                   b->getParentJoint()->getName()))
+      path.insert(path.begin(), b->getParentJoint());
+  chain_.clear();
+  panda_chain_ = false;
+  if (path.size() != dof()) return;  // some arm joint is not above the TCP: DART's Jacobians
+  std::vector<std::size_t> order;
+  for (const auto* j : path) {
+    const auto* revolute = dynamic_cast<const dart::dynamics::RevoluteJoint*>(j);
+    const auto* prismatic = dynamic_cast<const dart::dynamics::PrismaticJoint*>(j);
+    if (!revolute && !prismatic) return;
+    order.push_back(std::find(spec_.arm_joints.begin(), spec_.arm_joints.end(), j->getName()) -
+                    spec_.arm_joints.begin());
+  }
+  // The fixed transforms between consecutive joints, from the skeleton at its current
+  // configuration (the bodies between are moved by no arm joint).
+  Pose previous = Pose::Identity();  // frame after the previous joint's motion, in the world
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const auto* j = path[k];
+    const auto* parent = j->getParentBodyNode();
+    const Pose joint_world = (parent ? parent->getWorldTransform() : Pose::Identity()) *
+                             j->getTransformFromParentBodyNode();
+    ChainJoint c;
+    c.before = k == 0 ? joint_world : Pose(previous.inverse() * joint_world);
+    if (const auto* r = dynamic_cast<const dart::dynamics::RevoluteJoint*>(j)) {
+      c.axis = r->getAxis();
+      c.prismatic = false;
+    } else {
+      c.axis = dynamic_cast<const dart::dynamics::PrismaticJoint*>(j)->getAxis();
+      c.prismatic = true;
+    }
+    chain_.push_back(c);
+    previous = j->getChildBodyNode()->getWorldTransform() * j->getTransformFromChildBodyNode();
+  }
+  chain_tcp_ = previous.inverse() * tcp_body_->getWorldTransform() * tcp_offset_;
+  chain_order_ = order;
+  // Closed form: 7 revolute joints in arm_joints order with the Panda's joint origins and axes.
+  if (!params_.closed_form_ik || dof() != static_cast<std::size_t>(panda::kDof)) return;
+  for (std::size_t k = 0; k < chain_.size(); ++k) {
+    if (chain_[k].prismatic || order[k] != k || !chain_[k].axis.isApprox(Eigen::Vector3d::UnitZ()))
+      return;
+    if (k > 0 && !approxEqual(chain_[k].before, panda::jointOrigin(static_cast<int>(k)), 1e-9))
+      return;
+  }
+  panda_chain_ = true;
+  panda_base_ = chain_[0].before * panda::jointOrigin(0).inverse();
+  panda_flange_in_tcp_ = chain_tcp_.inverse() * panda::flangeInLink7();
+}
+
 std::vector<JointVector> Robot::numericIk(const Pose& tcp_world, std::mt19937_64& rng,
                                           int max_solutions) {
-  // Damped least squares on the 6-D pose error (world frame: angular, then linear, as DART's
-  // Jacobians), clamped to the joint limits, from random starts.
+  // Damped least squares on the 6-D pose error (world frame: angular, then linear), clamped to
+  // the joint limits, from random starts. Forward kinematics and the Jacobian of the serial
+  // chain are computed here (chain_); without one, through DART.
   constexpr double kDamping = 1e-2;  // lambda of (J J^T + lambda^2 I)
   constexpr double kMaxStep = 0.3;   // rad (or m) per iteration, largest joint change
   const double converged = params_.ik_tolerance * 1e-2;
+  const std::size_t n = dof();
   std::vector<JointVector> solutions;
+  Eigen::MatrixXd j(6, n);
+  std::vector<Eigen::Vector3d> axes(chain_.size()), origins(chain_.size());
   const Eigen::Vector3d offset = tcp_offset_.translation();
+  // The TCP at q and the Jacobian into j.
+  const auto kinematics = [&](const JointVector& q) -> Pose {
+    if (chain_.empty()) {
+      const Pose t = tcpPose(q);
+      const dart::math::Jacobian full = skel_->getWorldJacobian(tcp_body_, offset);
+      for (std::size_t i = 0; i < n; ++i) j.col(i) = full.col(dof_indices_[i]);
+      return t;
+    }
+    Pose t = Pose::Identity();
+    for (std::size_t k = 0; k < chain_.size(); ++k) {
+      const ChainJoint& c = chain_[k];
+      t = t * c.before;
+      const double v = q[chain_order_[k]];
+      const Eigen::Vector3d axis = t.linear() * c.axis;
+      axes[k] = axis;
+      origins[k] = t.translation();
+      if (c.prismatic)
+        t.translation() += v * axis;
+      else
+        t.linear() = t.linear() * Eigen::AngleAxisd(v, c.axis).toRotationMatrix();
+    }
+    t = t * chain_tcp_;
+    for (std::size_t k = 0; k < chain_.size(); ++k) {
+      auto col = j.col(chain_order_[k]);
+      if (chain_[k].prismatic) {
+        col.head<3>().setZero();
+        col.tail<3>() = axes[k];
+      } else {
+        col.head<3>() = axes[k];
+        col.tail<3>() = axes[k].cross(t.translation() - origins[k]);
+      }
+    }
+    return t;
+  };
   for (int restart = 0; restart < params_.ik_restarts; ++restart) {
-    JointVector q(dof());
-    for (std::size_t i = 0; i < dof(); ++i)
+    JointVector q(n);
+    for (std::size_t i = 0; i < n; ++i)
       q[i] = std::uniform_real_distribution<double>(lower_[i], upper_[i])(rng);
     for (int it = 0; it < params_.ik_iterations; ++it) {
-      const Pose t = tcpPose(q);
+      const Pose t = kinematics(q);
       Eigen::Matrix<double, 6, 1> e;
       const Eigen::AngleAxisd rot_error(tcp_world.linear() * t.linear().transpose());
       e.head<3>() = rot_error.angle() * rot_error.axis();
       e.tail<3>() = tcp_world.translation() - t.translation();
       if (e.head<3>().norm() < converged && e.tail<3>().norm() < converged) break;
-      const dart::math::Jacobian full = skel_->getWorldJacobian(tcp_body_, offset);
-      Eigen::MatrixXd j(6, dof());
-      for (std::size_t i = 0; i < dof(); ++i) j.col(i) = full.col(dof_indices_[i]);
       const Eigen::Matrix<double, 6, 6> jjt =
           j * j.transpose() + kDamping * kDamping * Eigen::Matrix<double, 6, 6>::Identity();
       JointVector dq = j.transpose() * jjt.ldlt().solve(e);

@@ -40,6 +40,9 @@ struct RobotParams {
   int ik_restarts = 80;
   /// URDF arms: damped-least-squares iterations per restart.
   int ik_iterations = 50;
+  /// URDF arms with the Panda's kinematic chain: solve in closed form (as the built-in Panda)
+  /// instead of numerically.
+  bool closed_form_ik = true;
   /// A solution is kept when its TCP is within this distance (m) and angle (rad) of the target.
   double ik_tolerance = 1e-7;
   /// Two solutions closer than this (max joint difference) count as one.
@@ -93,6 +96,24 @@ class Robot {
   /// The gripper: max opening and finger depth.
   const GripperSpec& gripper() const { return gripper_; }
 
+  /// The finger joints moved by the gripper (the driven ones and their mimic joints); empty for
+  /// the built-in Panda, whose fingers are fixed at the maximum opening.
+  const std::vector<std::string>& fingerJoints() const { return finger_names_; }
+  /// Skeleton DOF index and position of every finger joint for an opening of `width` (m, clamped
+  /// to [0, gripper().max_opening]): linear in the driven joints between the limit nearer the
+  /// TCP's closing axis (closed) and the other (open); mimic joints follow their multiplier and
+  /// offset. Applies to copies of skeleton() too (same DOF indices).
+  std::vector<std::pair<std::size_t, double>> fingerPositions(double width) const;
+  /// Sets the fingers of skeleton() to `width` (see fingerPositions()).
+  void setFingerOpening(double width);
+  /// Width of `shape` between the fingers of `grasp` (the extent along the TCP's y axis), at
+  /// most gripper().max_opening: the opening the fingers close to while holding it.
+  double graspWidth(const Shape& shape, const Pose& grasp) const;
+  /// Names of the hand's bodies: the bodies rigidly joined to tcpBody() and every body below
+  /// them (fingers included, also where they are siblings of the TCP link). A held object is
+  /// not checked against these.
+  const std::vector<std::string>& handBodies() const { return hand_bodies_; }
+
   /// Parallel-jaw grasps of a shape: TCP poses in the object's frame (box: top-down and side
   /// grasps on each face pair that fits; cylinder: the equivalent set; sphere: as its cube).
   std::vector<Pose> grasps(const Shape& shape) const;
@@ -112,7 +133,8 @@ class Robot {
   /// although the real links never touch). Refers to this robot's skeleton only.
   std::shared_ptr<dart::collision::BodyNodeCollisionFilter> selfCollisionFilter() const;
   /// The body pairs the model declares never-colliding (selfCollisionFilter() skips them), for
-  /// collision checks with their own filter (the motion planner's scene).
+  /// collision checks with their own filter (the motion planner's scene): the Panda's
+  /// link1-link3, a URDF robot's SRDF disable_collisions pairs.
   std::vector<std::pair<const dart::dynamics::BodyNode*, const dart::dynamics::BodyNode*>>
   neverCollidingPairs() const;
 
@@ -124,6 +146,10 @@ class Robot {
   std::vector<JointVector> pandaIk(const Pose& tcp_world, std::mt19937_64& rng, int max_solutions);
   std::vector<JointVector> numericIk(const Pose& tcp_world, std::mt19937_64& rng,
                                      int max_solutions);
+  void findFingers();
+  void findHand();
+  void readSrdf();
+  void findChain();
 
   RobotSpec spec_;
   RobotParams params_;
@@ -136,6 +162,34 @@ class Robot {
   std::string tcp_link_;
   dart::dynamics::BodyNode* tcp_body_ = nullptr;
   Pose tcp_offset_ = Pose::Identity();
+
+  /// A finger DOF: position = closed + s * (open - closed) for the opening fraction s.
+  struct Finger {
+    std::size_t dof;
+    double closed, open;
+  };
+  std::vector<Finger> fingers_;
+  double finger_span_ = 0;  ///< m, the opening at the open limits (0: no fingers)
+  std::vector<std::string> finger_names_;
+  std::vector<std::string> hand_bodies_;
+  std::vector<std::pair<std::string, std::string>> never_colliding_;  ///< by body name
+
+  /// The serial chain of the arm joints to the TCP, for the numeric IK without DART: the
+  /// fixed transform before each joint (from the previous joint's frame, the first from the
+  /// world), its axis, and the TCP after the last joint. Empty when the arm joints are not one
+  /// chain ending at the TCP.
+  struct ChainJoint {
+    Pose before;
+    Eigen::Vector3d axis;
+    bool prismatic;
+  };
+  std::vector<ChainJoint> chain_;
+  std::vector<std::size_t> chain_order_;  ///< arm joint (JointVector index) of each chain joint
+  Pose chain_tcp_ = Pose::Identity();
+  /// Closed form: a URDF arm whose chain is the Panda's (world -> panda link 0, flange -> TCP).
+  bool panda_chain_ = false;
+  Pose panda_base_ = Pose::Identity();
+  Pose panda_flange_in_tcp_ = Pose::Identity();
 };
 
 }  // namespace sast

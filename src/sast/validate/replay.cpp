@@ -109,11 +109,9 @@ class Replay {
         node->getDynamicsAspect()->setFrictionCoeff(ph.friction);
     tcp_body_ = robot_->getBodyNode(robot.tcpBody()->getName());
     tcp_offset_ = robot.tcpOffset();
-    hand_.insert(tcp_body_);
-    for (std::size_t b = 0; b < robot_->getNumBodyNodes(); ++b) {  // parents come first
-      const dd::BodyNode* body = robot_->getBodyNode(b);
-      if (hand_.count(body->getParentBodyNode())) hand_.insert(body);
-    }
+    for (const std::string& name : robot.handBodies()) hand_.insert(robot_->getBodyNode(name));
+    robot_model_ = &robot;
+    setFingers(robot.gripper().max_opening);
     q_ = Eigen::Map<const Eigen::VectorXd>(problem.robot().start.data(),
                                            problem.robot().start.size());
     robot_->setPositions(dofs_, q_);
@@ -210,6 +208,13 @@ class Replay {
     objects_[o]->setActuatorType(dd::Joint::VELOCITY);
     for (const dd::BodyNode* h : hand_)
       filter_->addBodyNodePairToBlackList(h, objects_[o]->getChildBodyNode());
+    setFingers(robot_model_->graspWidth(problem_.objects()[o].shape, grasp));
+  }
+
+  /// The fingers at an opening of `width` (kinematically: their joints are locked).
+  void setFingers(double width) {
+    for (const auto& [dof, value] : robot_model_->fingerPositions(width))
+      robot_->setPosition(dof, value);
   }
 
   /// The held object is let go at rest; from now on it must stay at `placed`.
@@ -218,6 +223,7 @@ class Replay {
     joint->setActuatorType(dd::Joint::FORCE);
     joint->setVelocities(Eigen::Vector6d::Zero());
     joint->setCommands(Eigen::Vector6d::Zero());
+    setFingers(robot_model_->gripper().max_opening);
     for (const dd::BodyNode* h : hand_)
       filter_->removeBodyNodePairFromBlackList(h, joint->getChildBodyNode());
     reference_[held_] = placed;
@@ -236,7 +242,8 @@ class Replay {
   std::vector<std::size_t> dofs_;
   dd::BodyNode* tcp_body_ = nullptr;
   Pose tcp_offset_ = Pose::Identity();
-  std::set<const dd::BodyNode*> hand_;  ///< the TCP body and the bodies below it
+  const Robot* robot_model_ = nullptr;  ///< for the finger positions
+  std::set<const dd::BodyNode*> hand_;  ///< Robot::handBodies()
   JointVector q_;
   int held_ = -1;
   Pose grasp_inverse_ = Pose::Identity();

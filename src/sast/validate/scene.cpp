@@ -100,8 +100,10 @@ struct ValidationScene::Impl {
   };
   enum class Mode { Arrangement, Motion, MountedContacts };
 
+  const Robot* robot;  ///< for the finger positions
   dd::SkeletonPtr skel;
   std::vector<std::size_t> dofs;  ///< skeleton index of each arm joint
+  std::vector<Shape> shapes;      ///< of the objects
   dd::BodyNode* tcp_body = nullptr;
   Pose tcp_offset = Pose::Identity();
   std::shared_ptr<dc::FCLCollisionDetector> detector = makeDetector();
@@ -118,16 +120,17 @@ struct ValidationScene::Impl {
   Pose grasp_inverse = Pose::Identity();
 
   Impl(const Problem& problem, const Robot& robot, double contact_tolerance, double held_tolerance)
-      : skel(fclRobotCopy(robot)), tcp_offset(robot.tcpOffset()) {
+      : robot(&robot), skel(fclRobotCopy(robot)), tcp_offset(robot.tcpOffset()) {
+    for (const Object& o : problem.objects()) shapes.push_back(o.shape);
     group = detector->createCollisionGroup();
     for (const std::string& name : robot.jointNames())
       dofs.push_back(skel->getJoint(name)->getDof(0)->getIndexInSkeleton());
     tcp_body = skel->getBodyNode(robot.tcpBody()->getName());
-    std::set<const dd::BodyNode*> hand{tcp_body};
+    std::set<const dd::BodyNode*> hand;
+    for (const std::string& name : robot.handBodies()) hand.insert(skel->getBodyNode(name));
     std::unordered_map<std::string, int> link_entity;
     for (std::size_t b = 0; b < skel->getNumBodyNodes(); ++b) {
       const dd::BodyNode* body = skel->getBodyNode(b);
-      if (hand.count(body->getParentBodyNode())) hand.insert(body);  // bodies come parents first
       const int id = static_cast<int>(entities.size());
       link_entity[body->getName()] = id;
       entities.push_back(
@@ -233,6 +236,11 @@ void ValidationScene::setMotion(const Arrangement& a, int held, const Pose& gras
   impl_->mode = Impl::Mode::Motion;
   impl_->held = held;
   impl_->grasp_inverse = grasp.inverse();
+  const Robot& robot = *impl_->robot;
+  const double width =
+      held >= 0 ? robot.graspWidth(impl_->shapes[held], grasp) : robot.gripper().max_opening;
+  for (const auto& [dof, value] : robot.fingerPositions(width))
+    impl_->skel->setPosition(dof, value);
   for (std::size_t i = 0; i < a.size(); ++i) impl_->object_frames[i]->setRelativeTransform(a[i]);
 }
 

@@ -33,8 +33,9 @@ dart::dynamics::SkeletonPtr fclRobotCopy(const Robot& robot);
 /// collision.
 ///
 /// Robot pairs already in contact at q_start (a robot mounted on the table, links that overlap by
-/// construction) are never checked, nor adjacent links, nor pairs inside the hand (tcpBody() and
-/// the bodies below it).
+/// construction) are never checked, nor adjacent links, nor pairs inside the hand
+/// (Robot::handBodies()). The fingers are open with an empty hand and closed to the held object's
+/// width while holding it, as the motion planner has them. `robot` must outlive the scene.
 class ValidationScene {
  public:
   ValidationScene(const Problem& problem, const Robot& robot, double contact_tolerance,

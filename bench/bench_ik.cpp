@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// IK per successful solve (docs/robot.md): the built-in Panda's closed form, the Panda-like URDF
+// arm (tests/data/panda_like_description) in closed form and with the generic solver, and the
+// generic solver on the 6-DOF mesh arm. Targets: FK of uniformly random in-limit configurations
+// (every one reachable); range(0) = solutions asked for per query. Counters: `solved` (fraction
+// of queries with a solution) and `s_per_solve` (seconds per query that found one).
+//   build/bench/bench_ik [--benchmark_filter=Generic]
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "sast/robot/robot.h"
+
+namespace sast {
+namespace {
+
+const std::string kData = SAST_TEST_DATA;
+
+RobotSpec builtinPanda() {
+  RobotSpec spec;
+  spec.model = "panda";
+  return spec;
+}
+
+RobotSpec pandaLike() {
+  RobotSpec spec;
+  spec.urdf = kData + "/panda_like_description/urdf/panda_like.urdf";
+  for (int i = 1; i <= 7; ++i) spec.arm_joints.push_back("panda_joint" + std::to_string(i));
+  spec.tcp_link = "panda_grasptarget";
+  return spec;
+}
+
+RobotSpec arm6Mesh() {
+  RobotSpec spec;
+  spec.urdf = kData + "/arm6_description/urdf/arm6_mesh.urdf";
+  spec.arm_joints = {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
+  spec.tcp_link = "tcp";
+  return spec;
+}
+
+void solve(benchmark::State& state, const RobotSpec& spec, bool closed_form) {
+  RobotParams params;
+  params.closed_form_ik = closed_form;
+  Robot robot(spec, params);
+  std::mt19937_64 rng(1);
+  std::vector<Pose> targets;
+  for (int k = 0; k < 256; ++k) {
+    JointVector q(robot.dof());
+    for (std::size_t i = 0; i < robot.dof(); ++i)
+      q[i] = std::uniform_real_distribution<double>(robot.lowerLimits()[i],
+                                                    robot.upperLimits()[i])(rng);
+    targets.push_back(robot.tcpPose(q));
+  }
+  const int n = static_cast<int>(state.range(0));
+  std::size_t k = 0;
+  double solved = 0;
+  for (auto _ : state) {
+    const auto solutions = robot.inverseKinematics(targets[k++ % targets.size()], rng, n);
+    solved += solutions.empty() ? 0 : 1;
+    benchmark::DoNotOptimize(solutions.data());
+  }
+  state.counters["solved"] = benchmark::Counter(solved, benchmark::Counter::kAvgIterations);
+  state.counters["s_per_solve"] =
+      benchmark::Counter(solved, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BuiltinPanda(benchmark::State& s) { solve(s, builtinPanda(), true); }
+void UrdfPandaClosedForm(benchmark::State& s) { solve(s, pandaLike(), true); }
+void UrdfPandaGeneric(benchmark::State& s) { solve(s, pandaLike(), false); }
+void Arm6Generic(benchmark::State& s) { solve(s, arm6Mesh(), false); }
+
+BENCHMARK(BuiltinPanda)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(UrdfPandaClosedForm)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(UrdfPandaGeneric)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(Arm6Generic)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace sast
+
+BENCHMARK_MAIN();
