@@ -38,9 +38,10 @@ RobotSpec arm6Mesh() {
   return spec;
 }
 
-void solve(benchmark::State& state, const RobotSpec& spec, bool closed_form) {
+void solve(benchmark::State& state, const RobotSpec& spec, bool closed_form, int stall = 10) {
   RobotParams params;
   params.closed_form_ik = closed_form;
+  params.ik_stall_window = stall;
   Robot robot(spec, params);
   std::mt19937_64 rng(1);
   std::vector<Pose> targets;
@@ -67,11 +68,13 @@ void solve(benchmark::State& state, const RobotSpec& spec, bool closed_form) {
 void BuiltinPanda(benchmark::State& s) { solve(s, builtinPanda(), true); }
 void UrdfPandaClosedForm(benchmark::State& s) { solve(s, pandaLike(), true); }
 void UrdfPandaGeneric(benchmark::State& s) { solve(s, pandaLike(), false); }
+void UrdfPandaGenericNoStall(benchmark::State& s) { solve(s, pandaLike(), false, 0); }
 void Arm6Generic(benchmark::State& s) { solve(s, arm6Mesh(), false); }
 
 BENCHMARK(BuiltinPanda)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(UrdfPandaClosedForm)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(UrdfPandaGeneric)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(UrdfPandaGenericNoStall)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(Arm6Generic)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

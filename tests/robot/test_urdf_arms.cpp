@@ -78,6 +78,8 @@ TEST(UrdfArms, PackageUrisResolveAsRosUsersExpect) {
   const fs::path tmp = fs::temp_directory_path() / "sast_test_packages";
   fs::remove_all(tmp);
   fs::create_directories(tmp / "urdf");
+  fs::create_directories(tmp / "elsewhere");
+  fs::create_directories(tmp / "problems");
   fs::copy(kData + "/arm6_description/meshes", tmp / "elsewhere" / "meshes",
            fs::copy_options::recursive);
   fs::copy_file(kData + "/arm6_description/urdf/arm6_mesh.urdf", tmp / "urdf" / "arm6_mesh.urdf");

@@ -20,6 +20,7 @@
 #include <dart/utils/urdf/DartLoader.hpp>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -662,6 +663,7 @@ std::vector<JointVector> Robot::numericIk(const Pose& tcp_world, std::mt19937_64
     JointVector q(n);
     for (std::size_t i = 0; i < n; ++i)
       q[i] = std::uniform_real_distribution<double>(lower_[i], upper_[i])(rng);
+    double checkpoint = std::numeric_limits<double>::infinity();  // error at the last window
     for (int it = 0; it < params_.ik_iterations; ++it) {
       const Pose t = kinematics(q);
       Eigen::Matrix<double, 6, 1> e;
@@ -669,6 +671,10 @@ std::vector<JointVector> Robot::numericIk(const Pose& tcp_world, std::mt19937_64
       e.head<3>() = rot_error.angle() * rot_error.axis();
       e.tail<3>() = tcp_world.translation() - t.translation();
       if (e.head<3>().norm() < converged && e.tail<3>().norm() < converged) break;
+      if (params_.ik_stall_window > 0 && it % params_.ik_stall_window == 0) {
+        if (e.norm() > 0.5 * checkpoint) break;  // stalled (a limit, a local minimum): restart
+        checkpoint = e.norm();
+      }
       const Eigen::Matrix<double, 6, 6> jjt =
           j * j.transpose() + kDamping * kDamping * Eigen::Matrix<double, 6, 6>::Identity();
       JointVector dq = j.transpose() * jjt.ldlt().solve(e);

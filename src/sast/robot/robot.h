@@ -40,6 +40,9 @@ struct RobotParams {
   int ik_restarts = 80;
   /// URDF arms: damped-least-squares iterations per restart.
   int ik_iterations = 50;
+  /// URDF arms: a restart is abandoned when its pose error has not halved over this many
+  /// iterations (stuck at a limit or in a local minimum); 0: never.
+  int ik_stall_window = 10;
   /// URDF arms with the Panda's kinematic chain: solve in closed form (as the built-in Panda)
   /// instead of numerically.
   bool closed_form_ik = true;
