@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // IK per successful solve (docs/robot.md): the built-in Panda's closed form, the Panda-like URDF
 // arm (tests/data/panda_like_description) in closed form and with the generic solver, and the
-// generic solver on the 6-DOF mesh arm. Targets: FK of uniformly random in-limit configurations
-// (every one reachable); range(0) = solutions asked for per query. Counters: `solved` (fraction
-// of queries with a solution) and `s_per_solve` (seconds per query that found one).
+// generic solver on the 6-DOF mesh arm, the generic solver without its seed table and stall rule.
+// Targets: FK of uniformly random in-limit configurations (every one reachable); range(0) =
+// solutions asked for per query. Counters: `solved` (fraction of queries with a solution) and
+// `s_per_solve` (seconds per query that found one).
 //   build/bench/bench_ik [--benchmark_filter=Generic]
 #include <benchmark/benchmark.h>
 
@@ -38,10 +39,16 @@ RobotSpec arm6Mesh() {
   return spec;
 }
 
-void solve(benchmark::State& state, const RobotSpec& spec, bool closed_form, int stall = 10) {
-  RobotParams params;
-  params.closed_form_ik = closed_form;
-  params.ik_stall_window = stall;
+RobotParams generic(int seed_table = RobotParams{}.ik_seed_table,
+                    int stall = RobotParams{}.ik_stall_window) {
+  RobotParams p;
+  p.closed_form_ik = false;
+  p.ik_seed_table = seed_table;
+  p.ik_stall_window = stall;
+  return p;
+}
+
+void solve(benchmark::State& state, const RobotSpec& spec, const RobotParams& params) {
   Robot robot(spec, params);
   std::mt19937_64 rng(1);
   std::vector<Pose> targets;
@@ -65,16 +72,18 @@ void solve(benchmark::State& state, const RobotSpec& spec, bool closed_form, int
       benchmark::Counter(solved, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BuiltinPanda(benchmark::State& s) { solve(s, builtinPanda(), true); }
-void UrdfPandaClosedForm(benchmark::State& s) { solve(s, pandaLike(), true); }
-void UrdfPandaGeneric(benchmark::State& s) { solve(s, pandaLike(), false); }
-void UrdfPandaGenericNoStall(benchmark::State& s) { solve(s, pandaLike(), false, 0); }
-void Arm6Generic(benchmark::State& s) { solve(s, arm6Mesh(), false); }
+void BuiltinPanda(benchmark::State& s) { solve(s, builtinPanda(), {}); }
+void UrdfPandaClosedForm(benchmark::State& s) { solve(s, pandaLike(), {}); }
+void UrdfPandaGeneric(benchmark::State& s) { solve(s, pandaLike(), generic()); }
+void UrdfPandaGenericNoSeeds(benchmark::State& s) { solve(s, pandaLike(), generic(0)); }
+void UrdfPandaGenericNoSeedsNoStall(benchmark::State& s) { solve(s, pandaLike(), generic(0, 0)); }
+void Arm6Generic(benchmark::State& s) { solve(s, arm6Mesh(), {}); }
 
 BENCHMARK(BuiltinPanda)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(UrdfPandaClosedForm)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(UrdfPandaGeneric)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
-BENCHMARK(UrdfPandaGenericNoStall)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(UrdfPandaGenericNoSeeds)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(UrdfPandaGenericNoSeedsNoStall)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(Arm6Generic)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

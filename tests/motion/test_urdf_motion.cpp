@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <dart/dynamics/Joint.hpp>
+#include <dart/dynamics/Skeleton.hpp>
 
+#include "sast/core/problem_io.h"
 #include "scenes.h"
 
 namespace sast {
@@ -63,6 +66,33 @@ TEST(UrdfMotion, Arm6ReportsAnUnreachablePlace) {
   MotionFailure why;
   EXPECT_FALSE(planner.sampleGraspConfs(cur, 0, cubeAt(1.5, 0.0), rng, &why));
   EXPECT_EQ(why.status, MotionStatus::Unreachable) << why.reason;
+}
+
+// The Panda-like URDF arm's fingers as the scene checks them: a pin just outside the open left
+// finger's pad collides with the empty hand and not with the hand closed on a 5 cm cube.
+TEST(UrdfMotion, FingersOpenWhenEmptyAndCloseOnTheHeldObject) {
+  Problem::Data d = loadProblem(std::string(SAST_TEST_DATA) + "/swap_panda_like.yaml").data();
+  const JointVector q = Eigen::Map<const JointVector>(d.robot.start.data(), 7);
+  const Pose tcp = Robot(d.robot).tcpPose(q);
+  // The pad's centre is 0.00758 m beyond the finger joint's travel along the TCP's y.
+  d.obstacles.push_back({"pin", Shape::sphere(0.004), tcp * Eigen::Translation3d(0, 0.0476, 0)});
+  const Problem p(d);
+  MotionPlanner planner(p);
+  CollisionScene& scene = planner.scene();
+  const auto* finger = planner.robot().skeleton()->getJoint("panda_finger_joint1");
+  const auto* mimic = planner.robot().skeleton()->getJoint("panda_finger_joint2");
+  scene.setArrangement(p.start());
+  scene.setHeld(-1);
+  EXPECT_NEAR(finger->getPosition(0), 0.04, 1e-12);
+  std::string pair;
+  EXPECT_FALSE(scene.valid(q, &pair));
+  EXPECT_NE(pair.find("panda_leftfinger"), std::string::npos) << pair;
+  scene.setHeld(0, Pose::Identity());  // a0, 5 cm across the fingers
+  EXPECT_NEAR(finger->getPosition(0), 0.025, 1e-12);
+  EXPECT_NEAR(mimic->getPosition(0), 0.025, 1e-12);
+  EXPECT_TRUE(scene.valid(q, &pair)) << pair;
+  scene.setHeld(-1);
+  EXPECT_FALSE(scene.valid(q));
 }
 
 }  // namespace

@@ -204,6 +204,7 @@ Robot::Robot(const RobotSpec& spec, RobotParams params) : spec_(spec), params_(p
     findFingers();
     readSrdf();
     findChain();
+    if (!panda_chain_) makeSeedTable();
   }
   findHand();
   setFingerOpening(gripper_.max_opening);
@@ -230,7 +231,9 @@ Robot::Robot(const Robot& other)
       chain_tcp_(other.chain_tcp_),
       panda_chain_(other.panda_chain_),
       panda_base_(other.panda_base_),
-      panda_flange_in_tcp_(other.panda_flange_in_tcp_) {
+      panda_flange_in_tcp_(other.panda_flange_in_tcp_),
+      seed_confs_(other.seed_confs_),
+      seed_poses_(other.seed_poses_) {
   bindSkeleton();
 }
 
@@ -612,6 +615,19 @@ void Robot::findChain() {
   panda_flange_in_tcp_ = chain_tcp_.inverse() * panda::flangeInLink7();
 }
 
+void Robot::makeSeedTable() {
+  std::mt19937_64 rng(1);  // the same table for every copy and run
+  seed_confs_.clear();
+  seed_poses_.clear();
+  for (int k = 0; k < params_.ik_seed_table; ++k) {
+    JointVector q(dof());
+    for (std::size_t i = 0; i < dof(); ++i)
+      q[i] = std::uniform_real_distribution<double>(lower_[i], upper_[i])(rng);
+    seed_poses_.push_back(tcpPose(q));
+    seed_confs_.push_back(q);
+  }
+}
+
 std::vector<JointVector> Robot::numericIk(const Pose& tcp_world, std::mt19937_64& rng,
                                           int max_solutions) {
   // Damped least squares on the 6-D pose error (world frame: angular, then linear), clamped to
@@ -659,10 +675,25 @@ std::vector<JointVector> Robot::numericIk(const Pose& tcp_world, std::mt19937_64
     }
     return t;
   };
+  // Starts: the seed table's configurations whose TCP is nearest the target (a distance of
+  // position and orientation, 0.1 m per radian), up to half the restarts; random ones after.
+  std::vector<std::pair<double, std::size_t>> nearest;
+  for (std::size_t k = 0; k < seed_poses_.size(); ++k) {
+    const Pose& s = seed_poses_[k];
+    const double rotation = 3 - (s.linear().transpose() * tcp_world.linear()).trace();  // ~ angle^2
+    nearest.emplace_back(
+        (s.translation() - tcp_world.translation()).squaredNorm() + 0.01 * rotation, k);
+  }
+  const std::size_t seeded = std::min<std::size_t>(nearest.size(), params_.ik_restarts / 2);
+  std::partial_sort(nearest.begin(), nearest.begin() + seeded, nearest.end());
   for (int restart = 0; restart < params_.ik_restarts; ++restart) {
     JointVector q(n);
-    for (std::size_t i = 0; i < n; ++i)
-      q[i] = std::uniform_real_distribution<double>(lower_[i], upper_[i])(rng);
+    if (static_cast<std::size_t>(restart) < seeded)
+      q = seed_confs_[nearest[restart].second];
+    else
+      for (std::size_t i = 0; i < n; ++i)
+        q[i] = std::uniform_real_distribution<double>(lower_[i], upper_[i])(rng);
+    bool reached = false;
     double checkpoint = std::numeric_limits<double>::infinity();  // error at the last window
     for (int it = 0; it < params_.ik_iterations; ++it) {
       const Pose t = kinematics(q);
@@ -670,7 +701,10 @@ std::vector<JointVector> Robot::numericIk(const Pose& tcp_world, std::mt19937_64
       const Eigen::AngleAxisd rot_error(tcp_world.linear() * t.linear().transpose());
       e.head<3>() = rot_error.angle() * rot_error.axis();
       e.tail<3>() = tcp_world.translation() - t.translation();
-      if (e.head<3>().norm() < converged && e.tail<3>().norm() < converged) break;
+      if (e.head<3>().norm() < converged && e.tail<3>().norm() < converged) {
+        reached = true;
+        break;
+      }
       if (params_.ik_stall_window > 0 && it % params_.ik_stall_window == 0) {
         if (e.norm() > 0.5 * checkpoint) break;  // stalled (a limit, a local minimum): restart
         checkpoint = e.norm();
@@ -682,7 +716,7 @@ std::vector<JointVector> Robot::numericIk(const Pose& tcp_world, std::mt19937_64
       if (biggest > kMaxStep) dq *= kMaxStep / biggest;
       q = (q + dq).cwiseMax(lower_).cwiseMin(upper_);
     }
-    acceptSolution(*this, q, tcp_world, solutions);
+    if (reached) acceptSolution(*this, q, tcp_world, solutions);
     if (static_cast<int>(solutions.size()) >= max_solutions) break;
   }
   return solutions;

@@ -40,6 +40,9 @@ struct RobotParams {
   int ik_restarts = 80;
   /// URDF arms: damped-least-squares iterations per restart.
   int ik_iterations = 50;
+  /// URDF arms (numeric IK): configurations sampled once, at construction; each query starts
+  /// its first ik_restarts / 2 restarts from those whose TCP is nearest the target.
+  int ik_seed_table = 2000;
   /// URDF arms: a restart is abandoned when its pose error has not halved over this many
   /// iterations (stuck at a limit or in a local minimum); 0: never.
   int ik_stall_window = 10;
@@ -153,6 +156,7 @@ class Robot {
   void findHand();
   void readSrdf();
   void findChain();
+  void makeSeedTable();
 
   RobotSpec spec_;
   RobotParams params_;
@@ -193,6 +197,9 @@ class Robot {
   bool panda_chain_ = false;
   Pose panda_base_ = Pose::Identity();
   Pose panda_flange_in_tcp_ = Pose::Identity();
+  /// Numeric IK: random in-limit configurations and their TCP poses, to start from.
+  std::vector<JointVector> seed_confs_;
+  std::vector<Pose> seed_poses_;
 };
 
 }  // namespace sast
