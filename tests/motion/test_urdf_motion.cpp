@@ -7,7 +7,7 @@
 #include <dart/dynamics/Joint.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "scenes.h"
 
 namespace sast {

@@ -3,7 +3,7 @@
 // swap of two 2-cube stacks, the plan checked by the validator with its replay.
 #include <gtest/gtest.h>
 
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/planner/sast.h"
 #include "sast/validate/validator.h"
 
@@ -12,7 +12,6 @@ namespace {
 
 void expectSwapSolved(const std::string& file, std::uint64_t seed) {
   const Problem problem = loadProblem(std::string(SAST_TEST_DATA) + "/" + file);
-  seedMotionPlanning(seed);
   SastParams params;
   params.seed = seed;
   params.time_limit = 300;

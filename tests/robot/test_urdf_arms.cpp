@@ -11,7 +11,7 @@
 
 #include "ik_round_trip.h"
 #include "sast/core/error.h"
-#include "sast/core/problem_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/robot/robot.h"
 
 namespace sast {
