@@ -42,6 +42,7 @@ std::map<std::string, std::string> runProperties(const BenchRun& run) {
     p["raw length INTEGER"] = std::to_string(run.stats.raw_length);
     p["length INTEGER"] = std::to_string(run.stats.length);
     p["simplify time REAL"] = ompl::toString(run.stats.simplify_time);
+    if (!run.feasible) p["first failure STRING"] = run.first_failure;
   }
   if (run.solved && run.feasible) {
     p["raw valid BOOLEAN"] = boolean(run.raw_valid);
@@ -373,6 +374,35 @@ std::string benchSummaryMarkdown(const BenchExperiment& e) {
     md += "\n## Table III: feasibility of solutions\n\n";
     md += "Share of solved runs whose TRANSIT and TRANSFER motions could all be planned.\n\n";
     md += feasibility.text();
+  }
+
+  std::vector<std::string> failures;  // the first-failure categories, sorted
+  for (const BenchPlanner& p : e.planners)
+    for (const BenchRun& r : p.runs)
+      if (r.solved && !r.feasible) failures.push_back(r.first_failure);
+  std::sort(failures.begin(), failures.end());
+  failures.erase(std::unique(failures.begin(), failures.end()), failures.end());
+  for (const bool checks : ran) {
+    if (failures.empty()) break;
+    Table first(columns);
+    bool any_run = false;
+    for (const std::string& f : failures) {
+      std::size_t total = 0;
+      first.row(f.empty() ? "(not recorded)" : f, [&](const std::string& c) {
+        std::size_t n = 0;
+        for (const BenchRun* r : runsOf(e, c, checks))
+          n += r->solved && !r->feasible && r->first_failure == f;
+        total += n;
+        return std::to_string(n);
+      });
+      any_run = any_run || total > 0;
+    }
+    if (!any_run) continue;
+    md += "\n## First failures of infeasible plans, " + variantName(checks) + "\n\n";
+    md +=
+        "Solved runs whose motions could not all be planned, by the first TRANSIT or TRANSFER "
+        "that failed (query, motion status, straight segment and cause).\n\n";
+    md += first.text();
   }
 
   for (const bool checks : ran) {

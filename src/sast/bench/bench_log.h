@@ -27,6 +27,10 @@ struct BenchRun {
   bool solved = false;
   /// Solved and every TRANSIT/TRANSFER of the plan planned ("feasible BOOLEAN", Table III).
   bool feasible = false;
+  /// Solved but not feasible: the first motion query of the plan that failed, as
+  /// "QUERY STATUS[: SEGMENT CAUSE]" ("TRANSFER StraightInfeasible: descent joint limits"; see
+  /// failureCategory in bench/benchmark.cpp); "first failure STRING", written for those runs only.
+  std::string first_failure;
   /// solve_time is the run's "time REAL"; simplify_time, raw_length and length are written for
   /// solved runs only; nodes, stability_checks and motion_plans always.
   PlanStats stats;

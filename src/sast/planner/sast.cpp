@@ -44,10 +44,11 @@ std::string profileSummary(const SastProfile& p) {
   return fmt::format(
       "time (s): sample wait {:.2f}, nearest {:.3f}, collision {:.2f}, stability {:.2f}, "
       "grasps {:.2f}, motion {:.2f}; {} samples of {} rounds, {} extends, {} moves: {} "
-      "collide, {} unstable, {} without grasp ({} without IK), {} without motion, {} edges",
+      "collide, {} unstable, {} without grasp ({} without IK, {} without straight segments), {} "
+      "without motion, {} edges",
       p.sample_wait, p.nearest, p.collision, p.stability, p.grasps, p.motion, p.samples,
       p.sample_rounds, p.extends, p.moves, p.collisions, p.unstable, p.no_grasp, p.no_ik,
-      p.no_motion, p.edges);
+      p.no_straight, p.no_motion, p.edges);
 }
 
 Sast::Sast(const Problem& problem, SastParams params)
@@ -143,7 +144,9 @@ Sast::Move Sast::moveObject(ArrangementTree& tree, int cur, int o, const Arrange
         current, o, next[static_cast<std::size_t>(o)], rng_, &why, *ptc_);
     if (!confs) {
       if (why.status == MotionStatus::Stopped) break;
-      failure = why.status == MotionStatus::Unreachable ? MoveOutcome::NoIk : MoveOutcome::NoGrasp;
+      failure = why.status == MotionStatus::Unreachable          ? MoveOutcome::NoIk
+                : why.status == MotionStatus::StraightInfeasible ? MoveOutcome::NoStraight
+                                                                 : MoveOutcome::NoGrasp;
       continue;
     }
     if (!stable && !stableMove(tree, cur, o, next)) return {MoveOutcome::Unstable, {}, {}};
@@ -173,6 +176,10 @@ void Sast::count(MoveOutcome outcome) {
       break;
     case MoveOutcome::NoIk:
       ++profile_.no_ik;
+      ++profile_.no_grasp;
+      break;
+    case MoveOutcome::NoStraight:
+      ++profile_.no_straight;
       ++profile_.no_grasp;
       break;
     case MoveOutcome::NoGrasp:
@@ -281,12 +288,16 @@ std::optional<std::string> Sast::planMotions(Plan& plan, const std::vector<StepE
     PlanStep& step = plan.steps[k];
     const Arrangement& before = plan.arrangements[k];
     const std::string& name = problem_.objects()[static_cast<std::size_t>(step.object)].name;
-    std::optional<JointPath> transit = motion_.transit(before, q, ends[k].pick);
-    if (!transit) return fmt::format("step {} ({}): no TRANSIT to the pick configuration", k, name);
+    MotionFailure why;
+    std::optional<JointPath> transit = motion_.transit(before, q, ends[k].pick, &why);
+    if (!transit)
+      return fmt::format("step {} ({}): no TRANSIT to the pick configuration: {}: {}", k, name,
+                         motionStatusName(why.status), why.reason);
     std::optional<JointPath> transfer =
-        motion_.transfer(before, step.object, step.grasp, ends[k].pick, ends[k].place);
+        motion_.transfer(before, step.object, step.grasp, ends[k].pick, ends[k].place, &why);
     if (!transfer)
-      return fmt::format("step {} ({}): no TRANSFER to the place configuration", k, name);
+      return fmt::format("step {} ({}): no TRANSFER to the place configuration: {}: {}", k, name,
+                         motionStatusName(why.status), why.reason);
     step.transit = std::move(*transit);
     step.transfer = std::move(*transfer);
     q = ends[k].place;

@@ -45,7 +45,9 @@ enum class SastStatus {
   InvalidGoal,   ///< the goal arrangement is invalid; no search was run
   Interrupted,   ///< stopped by the caller's interrupt flag (Ctrl-C)
   /// motion_checks == false only: an arrangement plan was found, but planning its motions
-  /// afterwards failed (reason names the step); plan holds the arrangements and grasps only.
+  /// afterwards failed (reason: the step, the query, then the motion planner's status and
+  /// reason, "step 3 (c2): no TRANSFER ...: StraightInfeasible: the descent ..."); plan holds
+  /// the arrangements and grasps only.
   MotionsInfeasible,
 };
 
@@ -71,9 +73,13 @@ struct SastProfile {
   std::size_t unstable = 0;       ///< moves rejected by Stable(α_cur \ o) or Stable(α_next)
   std::size_t no_grasp = 0;       ///< moves whose SampleGraspConfs failed
   /// of which no IK solution at the pick or the place pose for any grasp tried (Unreachable);
-  /// the others had IK solutions that all collided (GraspInCollision)
+  /// the others had IK solutions that all collided (GraspInCollision) or all failed on a
+  /// straight segment (no_straight)
   std::size_t no_ik = 0;
-  std::size_t no_motion = 0;  ///< moves without TRANSIT / TRANSFER (connecting TRANSIT included)
+  /// of which every grasp with collision-free IK solutions failed on a straight segment (an
+  /// approach, lift, descent or retreat: StraightInfeasible)
+  std::size_t no_straight = 0;
+  std::size_t no_motion = 0;  ///< TRANSIT / TRANSFER failures (connecting TRANSIT included)
   std::size_t edges = 0;      ///< moves that became edges
 };
 
@@ -144,7 +150,7 @@ class Sast {
     std::optional<Connection> connection;
   };
   /// The outcome of moving one object (Algorithm 3, lines 5-12).
-  enum class MoveOutcome { Edge, Collides, Unstable, NoGrasp, NoIk, NoMotion, Stopped };
+  enum class MoveOutcome { Edge, Collides, Unstable, NoGrasp, NoIk, NoStraight, NoMotion, Stopped };
   struct Move {
     MoveOutcome outcome;
     TreeEdge edge;   ///< outcome == Edge: (q, o, q') with its motions
