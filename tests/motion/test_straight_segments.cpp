@@ -108,9 +108,9 @@ TEST(StraightSegments, TransitApproachesTheGraspAndRetreatsFromThePlaceAlongTheA
                  params.straight_tolerance);
 }
 
-// Lift and descent of cube `o` to `target` with a side or a top grasp from sampleGraspConfs:
-// the cube rises lift_distance straight up, orientation kept, and comes straight down onto its
-// target.
+// Lift and descent of cube `o` to `target` with a side or a top grasp (the first of
+// Robot::grasps with collision-free IK solutions at both ends): the cube rises lift_distance
+// straight up, orientation kept, and comes straight down onto its target.
 void expectLiftAndDescent(int o, const Pose& target, bool side_grasp) {
   const std::vector<Pose> cur = scene();
   const Problem p = cubeProblem(cur);
@@ -118,12 +118,18 @@ void expectLiftAndDescent(int o, const Pose& target, bool side_grasp) {
   const MotionParams& params = planner.params();
   std::mt19937_64 rng(22);
   std::optional<GraspConfs> confs;
-  for (int attempt = 0; attempt < 50 && !confs; ++attempt) {
-    const auto c = planner.sampleGraspConfs(cur, o, target, rng);
-    if (!c) continue;
+  planner.scene().setArrangement(cur);
+  for (const Pose& grasp : planner.robot().grasps(p.objects()[static_cast<std::size_t>(o)].shape)) {
     // The approach axis (TCP z) horizontal for a side grasp, down for a top grasp.
-    const double z = (cur[o] * c->grasp).linear()(2, 2);
-    if (side_grasp ? std::abs(z) < 1e-6 : z < -1 + 1e-6) confs = c;
+    const double z = (cur[static_cast<std::size_t>(o)] * grasp).linear()(2, 2);
+    if (!(side_grasp ? std::abs(z) < 1e-6 : z < -1 + 1e-6)) continue;
+    planner.scene().setHeld(o, grasp);
+    const auto pick = test::validIk(planner, cur[static_cast<std::size_t>(o)] * grasp, rng);
+    const auto place = test::validIk(planner, target * grasp, rng);
+    if (pick && place) {
+      confs = GraspConfs{grasp, *pick, *place};
+      break;
+    }
   }
   ASSERT_TRUE(confs) << "no " << (side_grasp ? "side" : "top") << " grasp found";
 
@@ -157,6 +163,35 @@ TEST(StraightSegments, SideGraspLiftsTheCubeStraightUpToo) {
   expectLiftAndDescent(3, cubeAt(0.45, 0.2, 1), true);
 }
 
+// Whatever SampleGraspConfs returns, the motions that execute it have their straight segments:
+// the approach and the lift at the pick, the descent and the retreat at the place.
+TEST(StraightSegments, SampledGraspConfigurationsAreExecutable) {
+  const std::vector<Pose> cur = scene();
+  const Problem p = cubeProblem(cur);
+  MotionPlanner planner(p, test::generous());
+  std::mt19937_64 rng(24);
+  const std::vector<std::pair<int, Pose>> moves{{0, cubeAt(0.45, 0.2, 1)}, {0, cubeAt(0.6, 0.0, 2)},
+                                                {3, cubeAt(0.45, 0.2, 1)}, {3, cubeAt(0.35, -0.3)},
+                                                {1, cubeAt(0.7, 0.25)},    {3, cubeAt(0.6, 0.3)}};
+  int sampled = 0;
+  for (const auto& [o, target] : moves)
+    for (int k = 0; k < 3; ++k) {
+      MotionFailure why;
+      const auto confs = planner.sampleGraspConfs(cur, o, target, rng, &why);
+      if (!confs) continue;
+      ++sampled;
+      std::vector<Pose> next = cur;
+      next[static_cast<std::size_t>(o)] = target;
+      const auto transit = planner.transit(cur, test::startOf(p), confs->pick, &why);
+      EXPECT_TRUE(transit || why.status != MotionStatus::StraightInfeasible) << why.reason;
+      const auto transfer = planner.transfer(cur, o, confs->grasp, confs->pick, confs->place, &why);
+      EXPECT_TRUE(transfer || why.status != MotionStatus::StraightInfeasible) << why.reason;
+      const auto away = planner.transit(next, confs->place, test::startOf(p), &why);
+      EXPECT_TRUE(away || why.status != MotionStatus::StraightInfeasible) << why.reason;
+    }
+  EXPECT_GE(sampled, 12);
+}
+
 TEST(StraightSegments, PlateAboveTheCubeBlocksTheLift) {
   // A fixed 7 cm plate 1.5 cm above c3, on top of the 2-stack: a side grasp reaches c3, but c3
   // cannot rise.
@@ -166,19 +201,22 @@ TEST(StraightSegments, PlateAboveTheCubeBlocksTheLift) {
   MotionPlanner planner(p, test::generous());
   std::mt19937_64 rng(23);
   MotionFailure why;
-  const auto confs = planner.sampleGraspConfs(p.start(), 3, cubeAt(0.45, 0.2, 1), rng, &why);
+  // Without the lift, a side grasp slides the cube out from under the plate.
+  MotionParams no_lift = test::generous();
+  no_lift.lift_distance = 0;
+  MotionPlanner sliding(p, no_lift);
+  const auto confs = sliding.sampleGraspConfs(p.start(), 3, cubeAt(0.45, 0.2, 1), rng, &why);
   ASSERT_TRUE(confs) << why.reason;
+  EXPECT_TRUE(sliding.transfer(p.start(), 3, confs->grasp, confs->pick, confs->place, &why))
+      << why.reason;
+  // With it, TRANSFER fails on the lift, and SampleGraspConfs, which checks the lift, returns no
+  // such grasp configurations at all.
   EXPECT_FALSE(planner.transfer(p.start(), 3, confs->grasp, confs->pick, confs->place, &why));
   EXPECT_EQ(why.status, MotionStatus::StraightInfeasible) << why.reason;
   EXPECT_NE(why.reason.find("lift collides"), std::string::npos) << why.reason;
   EXPECT_NE(why.reason.find("plate"), std::string::npos) << why.reason;
-
-  // Without the lift, the same cube slides out from under the plate: the lift is what fails.
-  MotionParams no_lift = test::generous();
-  no_lift.lift_distance = 0;
-  MotionPlanner sliding(p, no_lift);
-  EXPECT_TRUE(sliding.transfer(p.start(), 3, confs->grasp, confs->pick, confs->place, &why))
-      << why.reason;
+  EXPECT_FALSE(planner.sampleGraspConfs(p.start(), 3, cubeAt(0.45, 0.2, 1), rng, &why));
+  EXPECT_EQ(why.status, MotionStatus::StraightInfeasible) << why.reason;
 }
 
 }  // namespace

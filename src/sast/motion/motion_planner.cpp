@@ -14,12 +14,14 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/DegreeOfFreedom.hpp>
 #include <dart/dynamics/Joint.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 #include <exception>
+#include <functional>
 #include <mutex>
 
 #include "sast/core/error.h"
@@ -310,6 +312,75 @@ struct MotionPlanner::Impl {
     return path;
   }
 
+  // TRANSFER's straight lift from q (`lift`) or, reversed, its descent onto q, holding the
+  // object as the scene is set; then the held object at full size at the top (TRANSFER's free
+  // part starts and ends there).
+  std::optional<JointPath> liftSegment(const JointVector& q, bool lift, MotionFailure* why) {
+    std::optional<JointPath> path = straight(q, Eigen::Vector3d::UnitZ() * params.lift_distance,
+                                             lift ? "lift" : "descent", why);
+    if (!path) return std::nullopt;
+    std::string pair;
+    scene.setHeldAllowance(false);
+    const bool clear = scene.valid(path->back(), &pair);
+    scene.setHeldAllowance(true);
+    if (!clear)
+      return fail(why, MotionStatus::StraightInfeasible,
+                  std::string(lift ? "after the lift" : "before the descent") +
+                      " the held object collides: " + pair);
+    return path;
+  }
+
+  // TRANSIT's straight retreat from grasp configuration q or, reversed (`approach`), its
+  // approach to q: back along the TCP's approach axis (its -z), in the scene as set.
+  std::optional<JointPath> retreatSegment(const JointVector& q, bool approach, MotionFailure* why) {
+    return straight(q, -params.approach_distance * robot.tcpPose(q).linear().col(2),
+                    approach ? "approach" : "retreat", why);
+  }
+
+  // The straight segments a plan executes at grasp configuration q of object o held with
+  // `grasp`, as query() plans them: with the empty hand in `free_in` (o at its pose there), the
+  // approach (`pick`) or the retreat; holding o in the scene of `held_in`, the lift or the
+  // descent. Leaves the scene holding o in `held_in`.
+  bool graspEndsFeasible(const Arrangement& held_in, const Arrangement& free_in, int o,
+                         const Pose& grasp, const JointVector& q, bool pick, MotionFailure* why) {
+    bool ok = true;
+    if (params.approach_distance > 0) {
+      scene.setArrangement(free_in);
+      scene.setHeld(-1);
+      ok = retreatSegment(q, pick, why).has_value();
+    }
+    scene.setArrangement(held_in);
+    scene.setHeld(o, grasp);
+    return ok && (params.lift_distance <= 0 || liftSegment(q, pick, why));
+  }
+
+  // Grasps of o ordered so that the likely ones come first, for the object at `pick` and at
+  // `place`: grasps whose hand stays above the object's lowest point at both poses (else it
+  // would reach into the object's support), then the more nearly top-down the approach at the
+  // worse of the two poses; ties in a random order.
+  std::vector<Pose> rankedGrasps(int o, const Pose& pick, const Pose& place, std::mt19937_64& rng) {
+    const std::vector<Pose>& all = grasps[static_cast<std::size_t>(o)];
+    const Eigen::Vector3d half = problem.objects()[static_cast<std::size_t>(o)].shape.halfExtents();
+    const auto bottom = [&](const Pose& x) {
+      return x.translation().z() - (x.linear().row(2).cwiseAbs() * half)(0);
+    };
+    std::uniform_real_distribution<double> jitter(0.0, 0.5);
+    std::vector<std::pair<double, std::size_t>> keys;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      double key = 1e9;
+      for (const Pose* x : {&pick, &place}) {
+        const Pose tcp = *x * all[i];
+        const bool clears = robot.handLowestZ(tcp) >= bottom(*x) - 1e-3;
+        key = std::min(key, (clears ? 4.0 : 0.0) - tcp.linear()(2, 2));
+      }
+      keys.emplace_back(key + jitter(rng), i);
+    }
+    std::sort(keys.begin(), keys.end(), std::greater<>());
+    std::vector<Pose> out;
+    for (const auto& k : keys) out.push_back(all[k.second]);
+    return out;
+  }
+
   // The endpoints' checks, then the straight segments at both ends (`lift`: TRANSFER's lift
   // and descent, else TRANSIT's retreat and approach at the endpoints that are grasp
   // configurations of `a`), then plan() between them.
@@ -336,33 +407,21 @@ struct MotionPlanner::Impl {
       return fail(why, MotionStatus::GoalInCollision, "goal configuration collides: " + pair);
 
     std::optional<JointPath> head = JointPath{from}, tail = JointPath{to};
-    if (lift && params.lift_distance > 0) {
-      const Eigen::Vector3d up = Eigen::Vector3d::UnitZ() * params.lift_distance;
-      head = straight(from, up, "lift", why);
-      if (head) tail = straight(to, up, "descent", why);
+    const bool clear = lift && params.lift_distance > 0;
+    if (clear) {
+      head = liftSegment(from, true, why);
+      if (head) tail = liftSegment(to, false, why);
     } else if (!lift && params.approach_distance > 0) {
-      // Back along the approach axis: the TCP's -z.
-      const auto back = [&](const JointVector& q) -> Eigen::Vector3d {
-        return -params.approach_distance * robot.tcpPose(q).linear().col(2);
-      };
-      if (atGrasp(a, from)) head = straight(from, back(from), "retreat", why);
-      if (head && atGrasp(a, to)) tail = straight(to, back(to), "approach", why);
+      if (atGrasp(a, from)) head = retreatSegment(from, false, why);
+      if (head && atGrasp(a, to)) tail = retreatSegment(to, true, why);
     }
     if (!head || !tail) return std::nullopt;
     // TRANSFER's free part, after a lift, is planned with the held object at full size: it is
     // clear of its supports there, and may not graze the other objects either.
-    const bool clear = lift && params.lift_distance > 0;
-    std::optional<JointPath> middle;
     if (clear) scene.setHeldAllowance(false);
-    if (clear && !scene.valid(head->back(), &pair))
-      fail(why, MotionStatus::StraightInfeasible,
-           "after the lift the held object collides: " + pair);
-    else if (clear && !scene.valid(tail->back(), &pair))
-      fail(why, MotionStatus::StraightInfeasible,
-           "before the descent the held object collides: " + pair);
-    else
-      middle = plan(head->back(), tail->back(),
-                    lift ? params.transfer_timeout : params.transit_timeout, why, stop);
+    std::optional<JointPath> middle =
+        plan(head->back(), tail->back(), lift ? params.transfer_timeout : params.transit_timeout,
+             why, stop);
     scene.setHeldAllowance(true);
     if (!middle) return std::nullopt;
     return joined(joined(std::move(*head), *middle), reversed(std::move(*tail)));
@@ -491,58 +550,84 @@ std::optional<GraspConfs> MotionPlanner::sampleGraspConfs(const Arrangement& cur
                                                           MotionFailure* why,
                                                           const ob::PlannerTerminationCondition& stop) {
   const Stopwatch watch(impl_->grasp_time);
-  CollisionScene& scene = impl_->scene;
-  Robot& robot = impl_->robot;
+  Impl& m = *impl_;
+  CollisionScene& scene = m.scene;
+  Robot& robot = m.robot;
   scene.setArrangement(cur);
   scene.setHeld(o, Pose::Identity());  // validates o
-  const std::string& name = impl_->problem.objects()[o].name;
-  const std::vector<Pose> grasps = robot.grasps(impl_->problem.objects()[o].shape);
-  if (grasps.empty())
+  const std::string& name = m.problem.objects()[o].name;
+  if (m.grasps[static_cast<std::size_t>(o)].empty())
     return fail(why, MotionStatus::NoGrasp,
                 "object " + name + " has no grasp that fits the gripper");
+  Arrangement next = cur;  // where the arm retreats from the place
+  next[static_cast<std::size_t>(o)] = target;
   // With o attached, the pick and the place scene are the same: robot + o vs cur \ o. The
   // failure reported is that of the attempt that got furthest.
-  enum Stage { kNoPickIk, kPickCollides, kNoPlaceIk, kPlaceCollides } furthest = kNoPickIk;
+  enum Stage {
+    kNoPickIk,
+    kPickCollides,
+    kPickSegment,
+    kNoPlaceIk,
+    kPlaceCollides,
+    kPlaceSegment
+  } furthest = kNoPickIk;
   std::string collision;
-  std::uniform_int_distribution<std::size_t> pick_grasp(0, grasps.size() - 1);
-  const int solutions = impl_->params.ik_solutions;
-  for (int attempt = 0; attempt < impl_->params.grasp_attempts; ++attempt) {
+  MotionFailure segment;
+  const std::vector<Pose> ranked = m.rankedGrasps(o, cur[o], target, rng);
+  const int attempts = std::min(m.params.grasp_attempts, static_cast<int>(ranked.size()));
+  const int solutions = m.params.ik_solutions;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
     if (stop) return fail(why, MotionStatus::Stopped, "stopped while sampling grasps of " + name);
-    const Pose& grasp = grasps[pick_grasp(rng)];
+    const Pose& grasp = ranked[static_cast<std::size_t>(attempt)];
     scene.setHeld(o, grasp);
     std::optional<JointVector> pick;
     for (const JointVector& q : robot.inverseKinematics(cur[o] * grasp, rng, solutions)) {
       furthest = std::max(furthest, kPickCollides);
-      if (scene.valid(q, &collision)) {
+      if (!scene.valid(q, &collision)) continue;
+      furthest = std::max(furthest, kPickSegment);
+      if (m.graspEndsFeasible(cur, cur, o, grasp, q, true, &segment)) {
         pick = q;
         break;
       }
     }
     if (!pick) continue;
     furthest = std::max(furthest, kNoPlaceIk);
-    std::optional<JointVector> place;
-    for (const JointVector& q : robot.inverseKinematics(target * grasp, rng, solutions)) {
-      furthest = kPlaceCollides;
-      const bool nearer = !place || (q - *pick).norm() < (*place - *pick).norm();
-      if (nearer && scene.valid(q, &collision)) place = q;
+    // The place solutions nearest the pick first.
+    std::vector<JointVector> place = robot.inverseKinematics(target * grasp, rng, solutions);
+    std::sort(place.begin(), place.end(), [&](const JointVector& a, const JointVector& b) {
+      return (a - *pick).norm() < (b - *pick).norm();
+    });
+    for (const JointVector& q : place) {
+      furthest = std::max(furthest, kPlaceCollides);
+      if (!scene.valid(q, &collision)) continue;
+      furthest = kPlaceSegment;
+      if (m.graspEndsFeasible(cur, next, o, grasp, q, false, &segment))
+        return GraspConfs{grasp, *pick, q};
     }
-    if (place) return GraspConfs{grasp, *pick, *place};
   }
-  const std::string tried = " (" + std::to_string(impl_->params.grasp_attempts) + " grasps tried)";
+  const std::string tried = " (" + std::to_string(attempts) + " grasps tried)";
   switch (furthest) {
     case kNoPickIk:
       return fail(why, MotionStatus::Unreachable, "no IK solution grasping " + name + tried);
     case kPickCollides:
       return fail(why, MotionStatus::GraspInCollision,
                   "every IK solution grasping " + name + " collides, last: " + collision + tried);
+    case kPickSegment:
+      return fail(
+          why, MotionStatus::StraightInfeasible,
+          "no pick of " + name + " has its straight segments, last: " + segment.reason + tried);
     case kNoPlaceIk:
       return fail(why, MotionStatus::Unreachable,
                   "no IK solution placing " + name + " at the target" + tried);
     case kPlaceCollides:
+      return fail(why, MotionStatus::GraspInCollision,
+                  "every IK solution placing " + name + " collides, last: " + collision + tried);
+    case kPlaceSegment:
       break;
   }
-  return fail(why, MotionStatus::GraspInCollision,
-              "every IK solution placing " + name + " collides, last: " + collision + tried);
+  return fail(
+      why, MotionStatus::StraightInfeasible,
+      "no place of " + name + " has its straight segments, last: " + segment.reason + tried);
 }
 
 }  // namespace sast

@@ -47,9 +47,10 @@ struct MotionParams {
   /// m and rad: largest deviation of the TCP from the line and from the segment's fixed
   /// orientation, at the waypoints of a straight segment and midway between them.
   double straight_tolerance = 0.001;
-  int grasp_attempts = 20;  ///< grasps tried by sampleGraspConfs before giving up
-  int ik_solutions = 8;     ///< IK solutions asked for per object pose
-  bool shortcut = true;     ///< shortcut RRTConnect's path (OMPL PathSimplifier)
+  int grasp_attempts =
+      20;                ///< grasps tried by sampleGraspConfs (best ranked first) before giving up
+  int ik_solutions = 8;  ///< IK solutions asked for per object pose
+  bool shortcut = true;  ///< shortcut RRTConnect's path (OMPL PathSimplifier)
 };
 
 /// Why a query gave no result.
@@ -100,8 +101,13 @@ class MotionPlanner {
   const MotionParams& params() const;
 
   /// One grasp of object `o`, an IK solution grasping o at cur[o] (robot + o vs cur \ o) and one
-  /// at `target` (robot + o at target vs cur \ o), both collision-free; of the place solutions,
-  /// the one nearest the pick. nullopt (and `why`) when none is found in grasp_attempts grasps.
+  /// at `target` (robot + o at target vs cur \ o), both collision-free and both executable: the
+  /// straight segments the motions start and end with are feasible (at the pick the approach in
+  /// cur and the lift, at the place the descent and the retreat with o at target; the same
+  /// checks as transit() and transfer()). Of the place solutions, the nearest the pick that
+  /// passes. Grasps are tried in the order of likelihood (the hand above the object's lowest
+  /// point at both poses first, then the more nearly top-down), at most grasp_attempts of them;
+  /// nullopt (and `why`: the furthest any attempt got) when none passes.
   std::optional<GraspConfs> sampleGraspConfs(
       const Arrangement& cur, int o, const Pose& target, std::mt19937_64& rng,
       MotionFailure* why = nullptr,

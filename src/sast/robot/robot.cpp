@@ -182,9 +182,10 @@ Robot::Robot(const RobotSpec& spec, RobotParams params) : spec_(spec), params_(p
     }
   }
   warmShapes(skel_);
+  bindSkeleton();
+  measureHand();
   // DART's BodyNodeCollisionFilter skips a skeleton's own pairs unless this is on.
   skel_->enableSelfCollisionCheck();
-  bindSkeleton();
   joint_names_ = spec_.arm_joints;
   lower_.resize(dof());
   upper_.resize(dof());
@@ -233,7 +234,10 @@ Robot::Robot(const Robot& other)
       panda_base_(other.panda_base_),
       panda_flange_in_tcp_(other.panda_flange_in_tcp_),
       seed_confs_(other.seed_confs_),
-      seed_poses_(other.seed_poses_) {
+      seed_poses_(other.seed_poses_),
+      hand_corners_(other.hand_corners_),
+      tip_reach_(other.tip_reach_),
+      finger_half_width_(other.finger_half_width_) {
   bindSkeleton();
 }
 
@@ -251,6 +255,60 @@ void Robot::bindSkeleton() {
   dof_indices_.clear();
   for (const auto& name : spec_.arm_joints)
     dof_indices_.push_back(skel_->getJoint(name)->getDof(0)->getIndexInSkeleton());
+}
+
+void Robot::measureHand() {
+  // The hand: tcpBody() and the bodies joined to it by joints that are not arm joints.
+  std::vector<const dart::dynamics::Joint*> arm;
+  for (const auto& name : spec_.arm_joints) arm.push_back(skel_->getJoint(name));
+  const auto planned = [&](const dart::dynamics::Joint* j) {
+    return std::find(arm.begin(), arm.end(), j) != arm.end();
+  };
+  std::vector<dart::dynamics::BodyNode*> hand{tcp_body_};
+  for (auto* b = tcp_body_; b->getParentBodyNode() && !planned(b->getParentJoint());)
+    hand.push_back(b = b->getParentBodyNode());
+  for (std::size_t k = 0; k < hand.size(); ++k)  // and their children, breadth first
+    for (std::size_t c = 0; c < hand[k]->getNumChildBodyNodes(); ++c) {
+      auto* child = hand[k]->getChildBodyNode(c);
+      if (!planned(child->getParentJoint()) &&
+          std::find(hand.begin(), hand.end(), child) == hand.end())
+        hand.push_back(child);
+    }
+  const Pose tcp_inverse = (tcp_body_->getWorldTransform() * tcp_offset_).inverse();
+  hand_corners_.clear();
+  tip_reach_ = finger_half_width_ = 0.0;
+  std::vector<std::vector<Eigen::Vector3d>> boxes;
+  for (const auto* body : hand)
+    for (const auto* node : body->getShapeNodesWith<dart::dynamics::CollisionAspect>()) {
+      const auto& bb = node->getShape()->getBoundingBox();
+      const Pose in_tcp = tcp_inverse * node->getWorldTransform();
+      std::vector<Eigen::Vector3d> corners;
+      for (int i = 0; i < 8; ++i) {
+        const Eigen::Vector3d c((i & 1 ? bb.getMax() : bb.getMin()).x(),
+                                (i & 2 ? bb.getMax() : bb.getMin()).y(),
+                                (i & 4 ? bb.getMax() : bb.getMin()).z());
+        corners.push_back(in_tcp * c);
+      }
+      boxes.push_back(corners);
+      hand_corners_.insert(hand_corners_.end(), corners.begin(), corners.end());
+    }
+  for (const Eigen::Vector3d& c : hand_corners_) tip_reach_ = std::max(tip_reach_, c.z());
+  // The fingers: what reaches below the palm (beyond finger_depth from the TCP towards it).
+  for (const auto& corners : boxes) {
+    double deepest = -1e9, widest = 0.0;
+    for (const Eigen::Vector3d& c : corners) {
+      deepest = std::max(deepest, c.z());
+      widest = std::max(widest, std::abs(c.x()));
+    }
+    if (deepest > -gripper_.finger_depth + 1e-6)
+      finger_half_width_ = std::max(finger_half_width_, widest);
+  }
+}
+
+double Robot::handLowestZ(const Pose& tcp_world) const {
+  double lowest = tcp_world.translation().z();
+  for (const Eigen::Vector3d& c : hand_corners_) lowest = std::min(lowest, (tcp_world * c).z());
+  return lowest;
 }
 
 bool Robot::withinLimits(const JointVector& q, double tol) const {

@@ -58,6 +58,12 @@ struct RobotParams {
   double grasp_clearance = 0.002;
   /// Cylinders: yaw angles (top-down) and angles around the axis (side grasps) per full turn.
   int cylinder_grasp_angles = 8;
+  /// m: the fingertips stop at least this far short of the face opposite the one a grasp
+  /// approaches (the face an object rests on when grasped top-down: the supporting surface).
+  double fingertip_clearance = 0.005;
+  /// m: a grasp needs the fingers along at least this much of the object's depth (along the
+  /// approach); shallower objects are not grasped across that face pair.
+  double grasp_min_contact = 0.01;
 };
 
 /// Arm kinematics + collision geometry. Built-in Panda (RobotSpec.model == "panda") or any URDF
@@ -120,9 +126,19 @@ class Robot {
   /// not checked against these.
   const std::vector<std::string>& handBodies() const { return hand_bodies_; }
 
-  /// Parallel-jaw grasps of a shape: TCP poses in the object's frame (box: top-down and side
-  /// grasps on each face pair that fits; cylinder: the equivalent set; sphere: as its cube).
+  /// Parallel-jaw grasps of a shape: TCP poses in the object's frame (box: every face, closing
+  /// across each width that fits; cylinder: both end faces and around the side; sphere: as its
+  /// cube), at the depth that keeps the fingertips fingertip_clearance short of the opposite
+  /// face, and along long faces also near both ends (docs/robot.md). Deterministic.
   std::vector<Pose> grasps(const Shape& shape) const;
+
+  /// m: how far the hand reaches beyond the TCP along the approach axis (the fingertips).
+  double fingertipReach() const { return tip_reach_; }
+  /// m: half the width of the fingers (their extent along the TCP's x) below the palm.
+  double fingerHalfWidth() const { return finger_half_width_; }
+  /// The lowest world z of the hand (the bodies rigidly attached to tcpBody(), by the bounding
+  /// boxes of their collision shapes) with the TCP at `tcp_world`; the arm behind is ignored.
+  double handLowestZ(const Pose& tcp_world) const;
 
   /// The DART skeleton (collision shapes on its body nodes), positioned at the last q set.
   dart::dynamics::SkeletonPtr skeleton() const { return skel_; }
@@ -149,6 +165,7 @@ class Robot {
 
  private:
   void bindSkeleton();
+  void measureHand();
   std::vector<JointVector> pandaIk(const Pose& tcp_world, std::mt19937_64& rng, int max_solutions);
   std::vector<JointVector> numericIk(const Pose& tcp_world, std::mt19937_64& rng,
                                      int max_solutions);
@@ -200,6 +217,9 @@ class Robot {
   /// Numeric IK: random in-limit configurations and their TCP poses, to start from.
   std::vector<JointVector> seed_confs_;
   std::vector<Pose> seed_poses_;
+  std::vector<Eigen::Vector3d> hand_corners_;  ///< the hand's bounding-box corners, TCP frame
+  double tip_reach_ = 0.0;
+  double finger_half_width_ = 0.0;
 };
 
 }  // namespace sast
