@@ -566,44 +566,50 @@ std::optional<GraspConfs> MotionPlanner::sampleGraspConfs(const Arrangement& cur
   enum Stage {
     kNoPickIk,
     kPickCollides,
-    kPickSegment,
     kNoPlaceIk,
     kPlaceCollides,
+    kPickSegment,
     kPlaceSegment
   } furthest = kNoPickIk;
   std::string collision;
   MotionFailure segment;
   const std::vector<Pose> ranked = m.rankedGrasps(o, cur[o], target, rng);
   const int attempts = std::min(m.params.grasp_attempts, static_cast<int>(ranked.size()));
-  const int solutions = m.params.ik_solutions;
+  // The collision-free IK solutions at TCP pose `tcp` (the scene holding o at the grasp).
+  const auto validIk = [&](const Pose& tcp, Stage reached) {
+    std::vector<JointVector> valid;
+    for (const JointVector& q : robot.inverseKinematics(tcp, rng, m.params.ik_solutions)) {
+      furthest = std::max(furthest, reached);
+      if (scene.valid(q, &collision)) valid.push_back(q);
+    }
+    return valid;
+  };
   for (int attempt = 0; attempt < attempts; ++attempt) {
     if (stop) return fail(why, MotionStatus::Stopped, "stopped while sampling grasps of " + name);
     const Pose& grasp = ranked[static_cast<std::size_t>(attempt)];
     scene.setHeld(o, grasp);
+    // Both ends' IK first; the straight segments, which cost more, only when both have some.
+    const std::vector<JointVector> picks = validIk(cur[o] * grasp, kPickCollides);
+    if (picks.empty()) continue;
+    furthest = std::max(furthest, kNoPlaceIk);
+    std::vector<JointVector> places = validIk(target * grasp, kPlaceCollides);
+    if (places.empty()) continue;
+    furthest = std::max(furthest, kPickSegment);
     std::optional<JointVector> pick;
-    for (const JointVector& q : robot.inverseKinematics(cur[o] * grasp, rng, solutions)) {
-      furthest = std::max(furthest, kPickCollides);
-      if (!scene.valid(q, &collision)) continue;
-      furthest = std::max(furthest, kPickSegment);
+    for (const JointVector& q : picks)
       if (m.graspEndsFeasible(cur, cur, o, grasp, q, true, &segment)) {
         pick = q;
         break;
       }
-    }
     if (!pick) continue;
-    furthest = std::max(furthest, kNoPlaceIk);
+    furthest = kPlaceSegment;
     // The place solutions nearest the pick first.
-    std::vector<JointVector> place = robot.inverseKinematics(target * grasp, rng, solutions);
-    std::sort(place.begin(), place.end(), [&](const JointVector& a, const JointVector& b) {
+    std::sort(places.begin(), places.end(), [&](const JointVector& a, const JointVector& b) {
       return (a - *pick).norm() < (b - *pick).norm();
     });
-    for (const JointVector& q : place) {
-      furthest = std::max(furthest, kPlaceCollides);
-      if (!scene.valid(q, &collision)) continue;
-      furthest = kPlaceSegment;
+    for (const JointVector& q : places)
       if (m.graspEndsFeasible(cur, next, o, grasp, q, false, &segment))
         return GraspConfs{grasp, *pick, q};
-    }
   }
   const std::string tried = " (" + std::to_string(attempts) + " grasps tried)";
   switch (furthest) {
