@@ -32,8 +32,9 @@ std::string seedError(const std::string& text) {
 void addGenerate(CLI::App& app, int& status) {
   auto opts = std::make_shared<GenerateOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "generate", "Write a randomised problem of the paper's families (Fig. 4) as YAML");
-  cmd->add_option("family", opts->family, "reverse, transform or rotate")->required();
+      "generate",
+      "Write a randomised problem of a family (the paper's Fig. 4, or ordinary objects) as YAML");
+  cmd->add_option("family", opts->family, "reverse, transform, rotate or plank")->required();
   cmd->add_option("--seed", opts->seed, "random seed; the same seed gives the same file")
       ->capture_default_str()
       ->check(CLI::Validator(seedError, "UINT"));

@@ -4,6 +4,7 @@
 
 #include "sast/io/problem_io.h"
 #include "sast/planner/sast.h"
+#include "sast/problems/generators.h"
 #include "sast/validate/validator.h"
 
 namespace sast {
@@ -47,6 +48,17 @@ TEST(Sast, ReversesAStackOfThree) {
   const SastResult result = planner.solve();
   ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
   EXPECT_GE(result.plan.steps.size(), 6u);  // the fewest moves that reverse three cubes
+  expectValidPlan(problem, result.plan);
+}
+
+// A 3 cm plank lying across two cubes, onto the table with the cubes on it: the plank is held
+// by the fingertips above its supports (robot/grasps.cpp), each cube placed on a 3 cm plank.
+TEST(Sast, LaysAPlankOnTheTableWithTheCubesOnIt) {
+  const Problem problem = generate("plank", 1);
+  Sast planner(problem, testParams(1, 300));
+  const SastResult result = planner.solve();
+  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
+  EXPECT_GE(result.plan.steps.size(), 3u);  // the plank first, then each cube
   expectValidPlan(problem, result.plan);
 }
 

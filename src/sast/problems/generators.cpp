@@ -221,10 +221,31 @@ void addBumps(Problem::Data& d, PortableRng& rng) {
   }
 }
 
+// Ordinary objects (docs/problems.md): a plank.
+const Eigen::Vector3d kPlank{0.05, 0.16, 0.03};  // lying flat, its long side along y
+constexpr double kPlankMass = 0.15;
+
+Pose at(double x, double y, double z) { return makePose({x, y, z}, Eigen::Matrix3d::Identity()); }
+
+Object cube(const std::string& name) {
+  return {name, Shape::box(Eigen::Vector3d::Constant(kCube)), kCubeMass};
+}
+
+/// The table, robot and workspace of every family around a random centre (drawn first, into
+/// `centre`), with `objects` instead of the six cubes.
+Problem::Data ordinaryProblem(const std::string& family, std::uint64_t seed,
+                              std::vector<Object> objects, Eigen::Vector2d& centre) {
+  PortableRng rng(seed);
+  centre = randomCentre(rng);
+  Problem::Data d = baseProblem(family, seed, centre);
+  d.objects = std::move(objects);
+  return d;
+}
+
 }  // namespace
 
 const std::vector<std::string>& problemFamilies() {
-  static const std::vector<std::string> families{"reverse", "transform", "rotate"};
+  static const std::vector<std::string> families{"reverse", "transform", "rotate", "plank"};
   return families;
 }
 
@@ -260,12 +281,28 @@ Problem generateRotate(std::uint64_t seed) {
   return Problem(std::move(d));
 }
 
+Problem generatePlank(std::uint64_t seed) {
+  Eigen::Vector2d c;
+  Problem::Data d = ordinaryProblem(
+      "plank", seed, {{"plank", Shape::box(kPlank), kPlankMass}, cube("c0"), cube("c1")}, c);
+  // The cubes under the plank's ends (their outer faces flush with them), then on them.
+  const double end = kPlank.y() / 2 - kCube / 2;
+  constexpr double kShift = 0.10;  // the plank's goal, towards the robot
+  d.start = {at(c.x(), c.y(), kCube + kPlank.z() / 2), at(c.x(), c.y() - end, kCube / 2),
+             at(c.x(), c.y() + end, kCube / 2)};
+  const double x = c.x() - kShift;
+  d.goal = {at(x, c.y(), kPlank.z() / 2), at(x, c.y() - end, kPlank.z() + kCube / 2),
+            at(x, c.y() + end, kPlank.z() + kCube / 2)};
+  return Problem(std::move(d));
+}
+
 Problem generate(const std::string& family, std::uint64_t seed) {
   if (family == "reverse") return generateReverse(seed);
   if (family == "transform") return generateTransform(seed);
   if (family == "rotate") return generateRotate(seed);
+  if (family == "plank") return generatePlank(seed);
   throw InputError("family '" + family +
-                   "': unknown problem family (expected reverse, transform or rotate)");
+                   "': unknown problem family (expected reverse, transform, rotate or plank)");
 }
 
 }  // namespace sast

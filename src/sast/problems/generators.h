@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The benchmark problem families of the paper's Fig. 4 (Reverse, Transform, Rotate), generated
-// from a seed. Layouts, ranges and which cube goes where: docs/problems.md.
+// The benchmark problem families of the paper's Fig. 4 (Reverse, Transform, Rotate) and of
+// ordinary objects (a plank), generated from a seed. Layouts, ranges and which cube
+// goes where: docs/problems.md.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +12,8 @@
 
 namespace sast {
 
-/// The family names generate() accepts: "reverse", "transform", "rotate".
+/// The family names generate() accepts: the paper's "reverse", "transform", "rotate", and
+/// "plank" (ordinary objects).
 const std::vector<std::string>& problemFamilies();
 
 /// Reverse: a stack of 6 cubes (c0 bottom .. c5 top) re-stacked in reverse order on the same
@@ -23,8 +25,13 @@ Problem generateReverse(std::uint64_t seed);
 Problem generateTransform(std::uint64_t seed);
 
 /// Rotate: a 3-2-1 pyramid along one diagonal of the xy plane into one along the crossing
-/// diagonal, sharing its centre, on a table covered with random bumps (half-buried spheres, square posts).
+/// diagonal, sharing its centre, on a table covered with random bumps (half-buried spheres, square
+/// posts).
 Problem generateRotate(std::uint64_t seed);
+
+/// Plank: a 16 x 5 x 3 cm plank lying across two cubes (under its ends) onto the table 10 cm
+/// nearer the robot, the cubes on its ends.
+Problem generatePlank(std::uint64_t seed);
 
 /// The problem of `family` (one of problemFamilies()) for `seed`, named "FAMILY-seedN". The same
 /// family and seed give the same problem (and problemToYaml() text) on every platform with IEEE
