@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "sast/planner/plan.h"
+#include "sast/core/plan.h"
 #include "sast/validate/validator.h"
 #include "scenes.h"
 

@@ -55,21 +55,27 @@ TEST_P(EveryFamily, RoundTripsThroughYaml) {
   }
 }
 
-TEST_P(EveryFamily, SixCubesInFrontOfAPandaInsideTheWorkspace) {
+TEST_P(EveryFamily, InFrontOfAPandaInsideTheWorkspace) {
+  // The paper's families are six 5 cm cubes; the ordinary-object families have their own shapes.
+  const bool cubes = GetParam() == "reverse" || GetParam() == "transform" || GetParam() == "rotate";
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Problem p = generate(GetParam(), seed);
     EXPECT_EQ(p.name(), GetParam() + "-seed" + std::to_string(seed));
     EXPECT_EQ(p.robot().model, "panda");
     EXPECT_EQ(p.robot().start, (std::vector<double>{0, -0.785, 0, -2.356, 0, 1.571, 0.785}));
     EXPECT_TRUE(p.robot().base.isApprox(Pose::Identity()));
-    ASSERT_EQ(p.objects().size(), 6u);
-    for (std::size_t i = 0; i < 6; ++i) {
-      EXPECT_EQ(p.objects()[i].name, "c" + std::to_string(i));
-      EXPECT_EQ(p.objects()[i].shape.type, Shape::Type::Box);
-      EXPECT_TRUE(p.objects()[i].shape.size.isApprox(Eigen::Vector3d::Constant(kCube)));
-      EXPECT_DOUBLE_EQ(p.objects()[i].mass, 0.1);
+    ASSERT_GE(p.objects().size(), 1u);
+    if (cubes) {
+      ASSERT_EQ(p.objects().size(), 6u);
+      for (std::size_t i = 0; i < 6; ++i) {
+        EXPECT_EQ(p.objects()[i].name, "c" + std::to_string(i));
+        EXPECT_EQ(p.objects()[i].shape.type, Shape::Type::Box);
+        EXPECT_TRUE(p.objects()[i].shape.size.isApprox(Eigen::Vector3d::Constant(kCube)));
+        EXPECT_DOUBLE_EQ(p.objects()[i].mass, 0.1);
+      }
     }
-    // c0 is at the structure's centre in every family (stack base, pyramid bottom middle).
+    // The first object is at the structure's centre in every family (stack base, pyramid bottom
+    // middle, the plank).
     const Eigen::Vector2d centre = xy(p.start()[0]);
     EXPECT_GE(centre.x(), 0.45);
     EXPECT_LE(centre.x(), 0.60);

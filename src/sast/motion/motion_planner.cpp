@@ -545,10 +545,9 @@ std::optional<JointPath> MotionPlanner::transfer(const Arrangement& a, int o, co
   return impl_->query(a, from, to, true, why, stop);
 }
 
-std::optional<GraspConfs> MotionPlanner::sampleGraspConfs(const Arrangement& cur, int o,
-                                                          const Pose& target, std::mt19937_64& rng,
-                                                          MotionFailure* why,
-                                                          const ob::PlannerTerminationCondition& stop) {
+std::optional<GraspConfs> MotionPlanner::sampleGraspConfs(
+    const Arrangement& cur, int o, const Pose& target, std::mt19937_64& rng, MotionFailure* why,
+    const ob::PlannerTerminationCondition& stop) {
   const Stopwatch watch(impl_->grasp_time);
   Impl& m = *impl_;
   CollisionScene& scene = m.scene;

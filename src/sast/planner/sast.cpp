@@ -140,8 +140,8 @@ Sast::Move Sast::moveObject(ArrangementTree& tree, int cur, int o, const Arrange
   bool stable = false;
   for (int attempt = 0; attempt < params_.move_attempts && !*ptc_; ++attempt) {
     MotionFailure why;
-    const std::optional<GraspConfs> confs = motion_.sampleGraspConfs(
-        current, o, next[static_cast<std::size_t>(o)], rng_, &why, *ptc_);
+    const std::optional<GraspConfs> confs =
+        motion_.sampleGraspConfs(current, o, next[static_cast<std::size_t>(o)], rng_, &why, *ptc_);
     if (!confs) {
       if (why.status == MotionStatus::Stopped) break;
       failure = why.status == MotionStatus::Unreachable          ? MoveOutcome::NoIk

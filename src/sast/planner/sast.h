@@ -13,9 +13,9 @@
 #include <random>
 #include <string>
 
+#include "sast/core/plan.h"
 #include "sast/core/problem.h"
 #include "sast/motion/motion_planner.h"
-#include "sast/core/plan.h"
 #include "sast/planner/sampler.h"
 #include "sast/planner/tree.h"
 #include "sast/sim/simulator.h"
