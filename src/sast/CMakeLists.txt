@@ -20,7 +20,9 @@ function(sast_module name)
   list(TRANSFORM M_DEPENDS PREPEND sast::)
   target_link_libraries(${target} PUBLIC ${M_DEPENDS} ${M_PUBLIC} PRIVATE ${M_PRIVATE})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
-  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  # Position-independent, so that a shared object (the Python module, a consumer's plugin) can
+  # link the static libraries.
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
   install(TARGETS ${target} EXPORT sastTargets)
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sast/${name}
           FILES_MATCHING PATTERN "*.h")

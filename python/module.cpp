@@ -1,0 +1,441 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The Python module `sast`: a thin pybind11 layer over the library (docs/python.md). Every
+// function and class here forwards to one library entry point; long calls run without the GIL
+// and stop on Ctrl-C (interruptible.h).
+#include <pybind11/functional.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+
+#include "casters.h"
+#include "interruptible.h"
+#include "params.h"
+#include "sast/core/error.h"
+#include "sast/io/html_view.h"
+#include "sast/io/plan_io.h"
+#include "sast/io/problem_io.h"
+#include "sast/planner/sast.h"
+#include "sast/planner/simplify.h"
+#include "sast/problems/generators.h"
+#include "sast/validate/validator.h"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+using sast::python::interruptible;
+using sast::python::Params;
+
+namespace sast {
+namespace {
+
+void bindData(py::module_& m) {
+  py::class_<Problem>(m, "Problem",
+                      "An object reconfiguration problem (docs/formats.md, problem file). "
+                      "Immutable: build one with load(), from_yaml(), from_dict() or generate().")
+      .def_static("load", &loadProblem, "path"_a, "Reads a problem file (YAML).")
+      .def_static("from_yaml", &parseProblem, "text"_a, "file"_a = "<string>",
+                  "Parses problem YAML; `file` names it in error messages and is the base of "
+                  "relative paths (robot.urdf).")
+      .def_static(
+          "from_dict",
+          [](const py::dict& d, const std::string& file) {
+            // JSON is YAML: the dict goes through the problem file's own parser and checks.
+            const std::string text =
+                py::module_::import("json").attr("dumps")(d).cast<std::string>();
+            return parseProblem(text, file);
+          },
+          "problem"_a, "file"_a = "<dict>",
+          "The problem a dict shaped like the problem file describes (what yaml.safe_load of "
+          "one gives); relative paths are relative to the working directory.")
+      .def(
+          "save", [](const Problem& p, const std::string& path) { saveProblem(p, path); }, "path"_a,
+          "Writes the problem file (YAML), atomically.")
+      .def("to_yaml", &problemToYaml, "The problem file's text, which from_yaml() reads back.")
+      .def_property_readonly("name", &Problem::name)
+      .def_property_readonly(
+          "object_names",
+          [](const Problem& p) {
+            std::vector<std::string> names;
+            for (const Object& o : p.objects()) names.push_back(o.name);
+            return names;
+          },
+          "The movable objects' names; a plan's object indices index this list.")
+      .def_property_readonly("obstacle_names",
+                             [](const Problem& p) {
+                               std::vector<std::string> names;
+                               for (const Obstacle& o : p.obstacles()) names.push_back(o.name);
+                               return names;
+                             })
+      .def_property_readonly("start", &Problem::start, "The start arrangement: a pose per object.")
+      .def_property_readonly("goal", &Problem::goal, "The goal arrangement: a pose per object.")
+      .def_property_readonly(
+          "robot_start", [](const Problem& p) { return p.robot().start; },
+          "q_start, one value per arm joint.")
+      .def("object_index", &Problem::objectIndex, "name"_a,
+           "Index of the object called `name`, or -1.")
+      .def("__repr__", [](const Problem& p) {
+        return "<sast.Problem '" + p.name() + "': " + std::to_string(p.objects().size()) +
+               " objects, " + std::to_string(p.obstacles().size()) + " obstacles>";
+      });
+
+  m.def("problem_families", &problemFamilies, "The families generate() knows.");
+  m.def("generate", &generate, "family"_a, "seed"_a = 1,
+        "A problem of the paper's Fig. 4 (`sast generate FAMILY --seed N`): the same family "
+        "and seed give the same problem.");
+
+  py::class_<PlanStats>(m, "PlanStats", "What a planner run cost.")
+      .def_readonly("solve_time", &PlanStats::solve_time, "s, search")
+      .def_readonly("simplify_time", &PlanStats::simplify_time, "s, simplification")
+      .def_readonly("raw_length", &PlanStats::raw_length, "steps before simplification")
+      .def_readonly("length", &PlanStats::length, "steps after simplification")
+      .def_readonly("nodes", &PlanStats::nodes, "arrangement tree vertices")
+      .def_readonly("stability_checks", &PlanStats::stability_checks)
+      .def_readonly("motion_plans", &PlanStats::motion_plans);
+
+  py::class_<PlanStep>(m, "PlanStep",
+                       "One pick-and-place move: TRANSIT to the pick configuration, then "
+                       "TRANSFER of `object` held at `grasp` to the place configuration.")
+      .def(py::init<>())
+      .def_readwrite("object", &PlanStep::object, "index into Problem.object_names")
+      .def_readwrite("grasp", &PlanStep::grasp, "TCP pose in the object's frame")
+      .def_readwrite("transit", &PlanStep::transit, "joint waypoints, empty hand")
+      .def_readwrite("transfer", &PlanStep::transfer, "joint waypoints, holding the object");
+
+  py::class_<Plan>(m, "Plan",
+                   "A rearrangement plan (docs/formats.md, plan file): arrangements[k] is the "
+                   "world before steps[k]. Lists are copies: assign a whole list to change one.")
+      .def(py::init<>())
+      .def_static("load", &loadPlan, "path"_a, "problem"_a, "Reads a plan file (JSON).")
+      .def_static(
+          "from_json",
+          [](const std::string& text, const Problem& problem, const std::string& file) {
+            return parsePlan(text, file, problem);
+          },
+          "text"_a, "problem"_a, "file"_a = "<string>",
+          "Parses plan JSON; `file` names it in error messages.")
+      .def(
+          "save",
+          [](const Plan& plan, const std::string& path, const Problem& problem) {
+            savePlan(plan, problem, path);
+          },
+          "path"_a, "problem"_a, "Writes the plan file (JSON), atomically.")
+      .def(
+          "to_json",
+          [](const Plan& plan, const Problem& problem) { return planToJson(plan, problem); },
+          "problem"_a, "The plan file's text.")
+      .def_readwrite("problem", &Plan::problem, "the problem's name")
+      .def_readwrite("solved", &Plan::solved)
+      .def_readwrite("seed", &Plan::seed)
+      .def_readwrite("joint_names", &Plan::joint_names, "the order of every joint vector's values")
+      .def_readwrite("stats", &Plan::stats)
+      .def_readwrite("arrangements", &Plan::arrangements)
+      .def_readwrite("steps", &Plan::steps)
+      .def("__repr__", [](const Plan& p) {
+        return "<sast.Plan of '" + p.problem + "': " + std::to_string(p.steps.size()) + " steps" +
+               (p.solved ? "" : ", unsolved") + ">";
+      });
+}
+
+void bindPlanner(py::module_& m) {
+  py::enum_<SampleOrientation>(m, "SampleOrientation",
+                               "How SampleArrangement draws object orientations.")
+      .value("Uniform", SampleOrientation::Uniform,
+             "the paper's: uniform over SO(3) (`--uniform-orientations`)")
+      .value("Upright", SampleOrientation::Upright,
+             "as in the start or goal, turned about the vertical (the default)");
+
+  Params<MotionParams>(m, "MotionParams", "Parameters of the motion planner (docs/motion.md).")
+      .field("transit_timeout", &MotionParams::transit_timeout, "s of RRTConnect per TRANSIT")
+      .field("transfer_timeout", &MotionParams::transfer_timeout, "s of RRTConnect per TRANSFER")
+      .field("resolution", &MotionParams::resolution,
+             "rad: largest joint change between states checked along a motion")
+      .field("waypoint_step", &MotionParams::waypoint_step,
+             "rad: largest joint change between consecutive returned waypoints")
+      .field("held_tolerance", &MotionParams::held_tolerance,
+             "m: how deep the held object may sink vertically into its support")
+      .field("approach_distance", &MotionParams::approach_distance,
+             "m: TRANSIT's straight approach and retreat; 0: none")
+      .field("lift_distance", &MotionParams::lift_distance,
+             "m: TRANSFER's straight lift and descent; 0: none")
+      .field("straight_step", &MotionParams::straight_step,
+             "m: TCP travel between waypoints of a straight segment")
+      .field("straight_tolerance", &MotionParams::straight_tolerance,
+             "m and rad: largest TCP deviation along a straight segment")
+      .field("grasp_attempts", &MotionParams::grasp_attempts,
+             "grasps tried by SampleGraspConfs before giving up")
+      .field("ik_solutions", &MotionParams::ik_solutions, "IK solutions asked for per object pose")
+      .field("shortcut", &MotionParams::shortcut, "shortcut RRTConnect's paths");
+
+  Params<SamplerParams>(m, "SamplerParams", "Parameters of SampleArrangement.")
+      .field("threads", &SamplerParams::threads, "sampling threads (`--threads`)")
+      .field("orientation", &SamplerParams::orientation,
+             "object orientations drawn (`--uniform-orientations`: Uniform)")
+      .field("settle_time", &SamplerParams::settle_time,
+             "s, simulated time allowed for a sample to come to rest")
+      .field("pose_attempts", &SamplerParams::pose_attempts,
+             "pose redraws allowed to remove intersections, then restart")
+      .field("queue_size", &SamplerParams::queue_size, "samples kept ready per thread");
+
+  Params<SastParams>(m, "SastParams",
+                     "Parameters of a SAST run (`sast plan`); Stable() itself is the problem's "
+                     "`physics:` block.")
+      .field("time_limit", &SastParams::time_limit, "s, the search stops then (`--timeout`)")
+      .field("motion", &SastParams::motion, "TRANSIT / TRANSFER planning (MotionParams)")
+      .field("sampler", &SastParams::sampler, "SampleArrangement (SamplerParams)")
+      .field("seed", &SastParams::seed,
+             "every random generator of the run derives from it (`--seed`)")
+      .field("motion_checks", &SastParams::motion_checks,
+             "False: the paper's ablation, motions planned after the search "
+             "(`--no-motion-checks`)")
+      .field("move_attempts", &SastParams::move_attempts,
+             "SampleGraspConfs + motion rounds per object move in Extend");
+
+  py::enum_<SastStatus>(m, "SastStatus", "How a run ended.")
+      .value("Solved", SastStatus::Solved)
+      .value("Timeout", SastStatus::Timeout)
+      .value("InvalidStart", SastStatus::InvalidStart)
+      .value("InvalidGoal", SastStatus::InvalidGoal)
+      .value("Interrupted", SastStatus::Interrupted)
+      .value("MotionsInfeasible", SastStatus::MotionsInfeasible);
+
+  py::class_<SastProfile>(m, "SastProfile",
+                          "Where the time of a run went (s) and how the object moves fared.")
+      .def_readonly("sample_wait", &SastProfile::sample_wait)
+      .def_readonly("nearest", &SastProfile::nearest)
+      .def_readonly("collision", &SastProfile::collision)
+      .def_readonly("stability", &SastProfile::stability)
+      .def_readonly("grasps", &SastProfile::grasps)
+      .def_readonly("motion", &SastProfile::motion)
+      .def_readonly("samples", &SastProfile::samples)
+      .def_readonly("sample_rounds", &SastProfile::sample_rounds)
+      .def_readonly("extends", &SastProfile::extends)
+      .def_readonly("moves", &SastProfile::moves)
+      .def_readonly("collisions", &SastProfile::collisions)
+      .def_readonly("unstable", &SastProfile::unstable)
+      .def_readonly("no_grasp", &SastProfile::no_grasp)
+      .def_readonly("no_ik", &SastProfile::no_ik)
+      .def_readonly("no_motion", &SastProfile::no_motion)
+      .def_readonly("edges", &SastProfile::edges)
+      .def("__str__", &profileSummary, "The one line `sast plan` prints after `profile:`.");
+
+  py::class_<SastProgress>(m, "SastProgress", "Progress of a running search.")
+      .def_readonly("elapsed", &SastProgress::elapsed, "s since solve() started")
+      .def_readonly("start_tree", &SastProgress::start_tree)
+      .def_readonly("goal_tree", &SastProgress::goal_tree);
+
+  py::class_<SastResult>(m, "SastResult", "The outcome of Sast.solve().")
+      .def_readonly("status", &SastResult::status)
+      .def_readonly("reason", &SastResult::reason, "why it is not Solved (empty when Solved)")
+      .def_readonly("plan", &SastResult::plan,
+                    "complete when Solved; its stats are filled in every case")
+      .def_readonly("profile", &SastResult::profile)
+      .def("__repr__", [](const SastResult& r) {
+        return std::string("<sast.SastResult ") + statusName(r.status) +
+               (r.reason.empty() ? "" : ": " + r.reason) + ">";
+      });
+
+  py::class_<Sast>(m, "Sast",
+                   "The SAST planner (Algorithms 1-3) for one problem: Sast(problem, params) or "
+                   "Sast(problem, seed=2, time_limit=30, ...) with SastParams' fields.")
+      .def(py::init([](const Problem& problem, const SastParams& params, const py::kwargs& kw) {
+             return std::make_unique<Sast>(problem, Params<SastParams>::with(params, kw));
+           }),
+           "problem"_a, "params"_a = SastParams{})
+      .def(
+          "solve",
+          [](Sast& self, const std::optional<py::function>& progress) {
+            Sast::ProgressFn report;
+            std::optional<py::error_already_set> raised;
+            SastResult result = interruptible([&](std::atomic<bool>& stop) {
+              if (progress) {
+                report = [&](const SastProgress& p) {
+                  const py::gil_scoped_acquire gil;
+                  if (raised) return;
+                  try {
+                    (*progress)(p);
+                  } catch (py::error_already_set& e) {
+                    raised = std::move(e);
+                    stop = true;
+                  }
+                };
+              }
+              return self.solve(&stop, report);
+            });
+            if (raised) throw std::move(*raised);
+            return result;
+          },
+          "progress"_a = py::none(),
+          "Runs the search until a plan is found or the time limit passes (a SastResult, "
+          "whatever the outcome). `progress(SastProgress)` is called as the trees grow; "
+          "an exception it raises stops the search and is raised here. Ctrl-C stops the "
+          "search and raises KeyboardInterrupt.");
+
+  Params<SimplifyParams>(m, "SimplifyParams", "Parameters of plan simplification.")
+      .field("attempts", &SimplifyParams::attempts,
+             "SampleGraspConfs + motion rounds per replanned step")
+      .field("time_limit", &SimplifyParams::time_limit,
+             "s: no further change is tried after it (`--simplify-time`); 0: no limit")
+      .field("motion", &SimplifyParams::motion,
+             "motion planning of replanned steps (MotionParams; `sast plan` uses the search's)");
+
+  py::class_<SimplifyReport>(m, "SimplifyReport",
+                             "What a simplification did and where its time went.")
+      .def_readonly("time", &SimplifyReport::time)
+      .def_readonly("tried", &SimplifyReport::tried)
+      .def_readonly("kept", &SimplifyReport::kept)
+      .def_readonly("collide", &SimplifyReport::collide)
+      .def_readonly("unstable", &SimplifyReport::unstable)
+      .def_readonly("no_motion", &SimplifyReport::no_motion)
+      .def_readonly("collision_time", &SimplifyReport::collision_time)
+      .def_readonly("stability_time", &SimplifyReport::stability_time)
+      .def_readonly("motion_time", &SimplifyReport::motion_time)
+      .def_readonly("stability_checks", &SimplifyReport::stability_checks)
+      .def_readonly("memo_hits", &SimplifyReport::memo_hits)
+      .def_readonly("motion_plans", &SimplifyReport::motion_plans)
+      .def_readonly("reused_steps", &SimplifyReport::reused_steps)
+      .def_readonly("stopped", &SimplifyReport::stopped)
+      .def("__str__", &simplifySummary, "The one line `sast plan` prints after `profile:`.");
+
+  py::class_<PlanSimplifier>(m, "PlanSimplifier",
+                             "Shortens solved plans (the paper's solution simplification).")
+      .def(py::init([](const Problem& problem, const SimplifyParams& params, const py::kwargs& kw) {
+             return std::make_unique<PlanSimplifier>(problem,
+                                                     Params<SimplifyParams>::with(params, kw));
+           }),
+           "problem"_a, "params"_a = SimplifyParams{})
+      .def(
+          "simplify",
+          [](PlanSimplifier& self, const Plan& plan, std::uint64_t seed) {
+            return interruptible([&](std::atomic<bool>& stop) {
+              SimplifyReport report;
+              Plan shorter = self.simplify(plan, seed, &report, &stop);
+              return std::make_pair(std::move(shorter), report);
+            });
+          },
+          "plan"_a, "seed"_a = 1,
+          "(simplified plan, SimplifyReport); `seed` seeds the grasp sampling. Ctrl-C stops "
+          "it and raises KeyboardInterrupt.");
+}
+
+void bindValidate(py::module_& m) {
+  Params<ValidateParams>(m, "ValidateParams",
+                         "Tolerances and resolutions of validate(), each a `sast validate` flag.")
+      .field("pose_tolerance", &ValidateParams::pose_tolerance, "m and rad: poses that must agree")
+      .field("tcp_tolerance", &ValidateParams::tcp_tolerance,
+             "m and rad: pick/place TCP vs object pose * grasp")
+      .field("joint_tolerance", &ValidateParams::joint_tolerance,
+             "rad: joint limit widening; gap allowed where consecutive paths meet")
+      .field("max_joint_step", &ValidateParams::max_joint_step,
+             "rad: largest change of a joint between consecutive waypoints")
+      .field("resolution", &ValidateParams::resolution,
+             "rad: largest change of a joint between collision-checked configurations")
+      .field("contact_tolerance", &ValidateParams::contact_tolerance,
+             "m: penetration of an object that is contact, not collision")
+      .field("held_tolerance", &ValidateParams::held_tolerance,
+             "m: how deep the held object may sink into another body along a transfer")
+      .field("execute", &ValidateParams::execute,
+             "replay the plan in the physics simulator (`--no-execute`: False)")
+      .field("execution_speed", &ValidateParams::execution_speed,
+             "rad/s: speed of the fastest joint in the replay")
+      .field("execution_tolerance", &ValidateParams::execution_tolerance,
+             "m: how far an object not held may move in the replay");
+
+  py::enum_<Check>(m, "Check", "The check that found a plan invalid.")
+      .value("None_", Check::None)
+      .value("JointNames", Check::JointNames)
+      .value("Start", Check::Start)
+      .value("Goal", Check::Goal)
+      .value("ArrangementCollision", Check::ArrangementCollision)
+      .value("ArrangementStability", Check::ArrangementStability)
+      .value("StepObjects", Check::StepObjects)
+      .value("JointLimits", Check::JointLimits)
+      .value("Continuity", Check::Continuity)
+      .value("PathCollision", Check::PathCollision)
+      .value("Grasp", Check::Grasp)
+      .value("Execution", Check::Execution);
+
+  py::enum_<Phase>(m, "Phase", "A phase of a step.")
+      .value("None_", Phase::None)
+      .value("Transit", Phase::Transit)
+      .value("Transfer", Phase::Transfer);
+
+  py::class_<ValidationResult>(m, "ValidationResult",
+                               "The validator's verdict: valid, or where and why the first "
+                               "check failed (-1: not concerned). True when valid.")
+      .def_readonly("valid", &ValidationResult::valid)
+      .def_readonly("check", &ValidationResult::check)
+      .def_property_readonly(
+          "check_name", [](const ValidationResult& r) { return checkName(r.check); },
+          "the check's name as `sast validate` prints it (\"path collision\")")
+      .def_readonly("arrangement", &ValidationResult::arrangement)
+      .def_readonly("step", &ValidationResult::step)
+      .def_readonly("phase", &ValidationResult::phase)
+      .def_readonly("waypoint", &ValidationResult::waypoint)
+      .def_readonly("object", &ValidationResult::object)
+      .def_readonly("amount", &ValidationResult::amount,
+                    "how far off: displacement, distance or angle, joint value")
+      .def_readonly("message", &ValidationResult::message,
+                    "one line, as `sast validate` prints it after `invalid: `")
+      .def("__bool__", [](const ValidationResult& r) { return r.valid; })
+      .def("__repr__", [](const ValidationResult& r) {
+        return r.valid ? std::string("<sast.ValidationResult valid>")
+                       : "<sast.ValidationResult invalid: " + r.message + ">";
+      });
+
+  m.def(
+      "validate",
+      [](const Problem& problem, const Plan& plan, const ValidateParams& params,
+         const py::kwargs& kw) {
+        const ValidateParams p = Params<ValidateParams>::with(params, kw);
+        return interruptible([&](std::atomic<bool>&) { return validatePlan(problem, plan, p); });
+      },
+      "problem"_a, "plan"_a, "params"_a = ValidateParams{},
+      "Checks `plan` independently of the planner (`sast validate`), with ValidateParams or "
+      "its fields as keywords. Ctrl-C raises KeyboardInterrupt once the check returns.");
+}
+
+void bindView(py::module_& m) {
+  Params<HtmlViewParams>(m, "HtmlViewParams", "How the HTML replay samples a plan's motions.")
+      .field("max_joint_step", &HtmlViewParams::max_joint_step,
+             "rad: largest joint motion between two frames of the animation");
+  m.def("html_view_available", &htmlViewAvailable,
+        "False in a build without the viewer (-DSAST_WITH_VIEWER=OFF): html_view() and "
+        "save_html_view() then raise InputError.");
+  m.def(
+      "html_view",
+      [](const Problem& problem, const Plan* plan, const HtmlViewParams& params) {
+        return htmlView(problem, plan, params);
+      },
+      "problem"_a, "plan"_a = nullptr, "params"_a = HtmlViewParams{},
+      "The self-contained HTML replay (`sast view`) of `plan`, or of the start and goal.");
+  m.def(
+      "save_html_view",
+      [](const std::string& path, const Problem& problem, const Plan* plan,
+         const HtmlViewParams& params) { saveHtmlView(problem, plan, path, params); },
+      "path"_a, "problem"_a, "plan"_a = nullptr, "params"_a = HtmlViewParams{},
+      "Writes html_view() to `path`, atomically.");
+  m.def(
+      "scene_json",
+      [](const Problem& problem, const Plan* plan, const HtmlViewParams& params) {
+        return sceneJson(problem, plan, params);
+      },
+      "problem"_a, "plan"_a = nullptr, "params"_a = HtmlViewParams{},
+      "The viewer's scene data (JSON text, format sast-view/1).");
+}
+
+}  // namespace
+}  // namespace sast
+
+PYBIND11_MODULE(sast, m) {
+  m.doc() =
+      "sast: Stable Arrangement Search Trees, object rearrangement planning with an embedded "
+      "physics simulator (docs/python.md).";
+  m.attr("__version__") = SAST_VERSION;
+  // Bad input (files, values) raises InputError with the message `sast` prints after "error: ".
+  py::register_exception<sast::InputError>(m, "InputError", PyExc_ValueError);
+  sast::bindData(m);
+  sast::bindPlanner(m);
+  sast::bindValidate(m);
+  sast::bindView(m);
+}

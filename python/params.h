@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The library's parameter structs as Python classes whose keywords are the struct's fields:
+// SastParams(time_limit=30, seed=2, sampler=SamplerParams(threads=2)) or, for a nested struct,
+// a dict of its fields (sampler={"threads": 2}).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace sast::python {
+
+namespace py = pybind11;
+
+/// Binds `T` with one read-write attribute per field (field()), a constructor taking the fields
+/// as keywords (an unknown one raises TypeError), one taking a dict of them (so that a dict
+/// converts to T where a T is expected), repr() and to_dict().
+template <class T>
+class Params {
+ public:
+  Params(py::module_& m, const char* name, const char* doc) : cls_(m, name, doc) {
+    cls_.def(py::init([](const py::kwargs& kwargs) { return with(T{}, kwargs); }),
+             "The defaults, changed by the keywords given (the fields' names).");
+    cls_.def(py::init([](const py::dict& values) { return with(T{}, values); }), py::arg("values"),
+             "The defaults, changed by a dict of fields.");
+    py::implicitly_convertible<py::dict, T>();
+    cls_.def("__repr__", [](const py::object& self) {
+      std::string out = name_() + "(";
+      for (const std::string& f : fields()) {
+        if (&f != &fields().front()) out += ", ";
+        out += f + "=" + py::repr(self.attr(f.c_str())).template cast<std::string>();
+      }
+      return out + ")";
+    });
+    cls_.def(
+        "to_dict",
+        [](const py::object& self) {
+          py::dict out;
+          for (const std::string& f : fields()) {
+            py::object v = self.attr(f.c_str());
+            out[f.c_str()] = py::hasattr(v, "to_dict") ? v.attr("to_dict")() : v;
+          }
+          return out;
+        },
+        "The fields as a dict (nested parameter structs as dicts too).");
+    name_() = name;
+  }
+
+  /// A read-write attribute `name` for the field `member`, documented by `doc`.
+  template <class M>
+  Params& field(const char* name, M T::*member, const char* doc) {
+    cls_.def_readwrite(name, member, doc);
+    fields().push_back(name);
+    return *this;
+  }
+
+  /// `params` changed by `values` (keys named after fields; TypeError for any other).
+  static T with(const T& params, const py::dict& values) {
+    py::object self = py::cast(params);
+    for (const auto& item : values) {
+      const std::string key = py::str(item.first);
+      if (std::find(fields().begin(), fields().end(), key) == fields().end())
+        throw py::type_error(name_() + "() got an unexpected keyword argument '" + key + "'");
+      py::setattr(self, key.c_str(), item.second);
+    }
+    return self.cast<T>();
+  }
+
+ private:
+  // One binding per T, so per-T statics.
+  static std::vector<std::string>& fields() {
+    static std::vector<std::string> f;
+    return f;
+  }
+  static std::string& name_() {
+    static std::string n;
+    return n;
+  }
+
+  py::class_<T> cls_;
+};
+
+}  // namespace sast::python

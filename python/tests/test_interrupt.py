@@ -1,0 +1,93 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Ctrl-C and the GIL: a long solve runs without the GIL and SIGINT stops it promptly."""
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+import sast
+from conftest import assert_valid, unreachable_dict
+
+TIME_LIMIT = 300.0  # s: the search would run this long without the interrupt
+
+
+def test_sigint_stops_a_long_solve_with_keyboard_interrupt():
+    problem = sast.Problem.from_dict(unreachable_dict())
+    planner = sast.Sast(problem, seed=1, time_limit=TIME_LIMIT)
+    ticks = []
+    solving = threading.Event()
+
+    def tick():  # Python code that runs only while the solve has released the GIL
+        while not solving.is_set():
+            time.sleep(0.001)
+        while solving.is_set():
+            ticks.append(1)
+            time.sleep(0.01)
+
+    ticker = threading.Thread(target=tick)
+    ticker.start()
+    timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
+    started = time.monotonic()
+    solving.set()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            planner.solve()
+    finally:
+        solving.clear()
+        timer.cancel()
+        ticker.join()
+    elapsed = time.monotonic() - started
+    # Ended by the interrupt, not by the time limit (a generous bound, not a timing).
+    assert elapsed < TIME_LIMIT / 5
+    # The ticker thread ran while solve() was inside the library: the GIL was released.
+    assert len(ticks) >= 10
+
+
+def test_a_planner_solves_again_after_an_interrupt():
+    problem = sast.Problem.from_dict(unreachable_dict())
+    planner = sast.Sast(problem, seed=1, time_limit=TIME_LIMIT)
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        planner.solve()
+    timer.join()
+
+    # The module is still usable, and a Python signal handler's own exception stops a solve too.
+    class Stop(Exception):
+        pass
+
+    def handler(signum, frame):
+        raise Stop(signum)
+
+    previous = signal.signal(signal.SIGUSR1, handler)
+    try:
+        timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGUSR1))
+        timer.start()
+        with pytest.raises(Stop):
+            planner.solve()
+        timer.join()
+    finally:
+        signal.signal(signal.SIGUSR1, previous)
+
+
+def test_a_handled_signal_does_not_stop_the_solve(swap2):
+    # A handler that returns: the solve goes on to its plan.
+    received = []
+    previous = signal.signal(signal.SIGUSR1, lambda signum, frame: received.append(signum))
+    try:
+        seen = []
+
+        def progress(p):
+            if not seen:
+                os.kill(os.getpid(), signal.SIGUSR1)
+            seen.append(p)
+
+        result = sast.Sast(swap2, seed=1, time_limit=120).solve(progress=progress)
+    finally:
+        signal.signal(signal.SIGUSR1, previous)
+    assert result.status == sast.SastStatus.Solved, result.reason
+    assert received == [signal.SIGUSR1]
+    assert_valid(swap2, result.plan)
