@@ -215,6 +215,7 @@ void bindPlanner(py::module_& m) {
       .def_readonly("unstable", &SastProfile::unstable)
       .def_readonly("no_grasp", &SastProfile::no_grasp)
       .def_readonly("no_ik", &SastProfile::no_ik)
+      .def_readonly("no_straight", &SastProfile::no_straight)
       .def_readonly("no_motion", &SastProfile::no_motion)
       .def_readonly("edges", &SastProfile::edges)
       .def("__str__", &profileSummary, "The one line `sast plan` prints after `profile:`.");

@@ -28,7 +28,7 @@ def test_yaml_dict_and_file_give_the_same_problem(swap2, tmp_path):
 
 
 def test_generate_is_sast_generate(tmp_path):
-    assert sast.problem_families() == ["reverse", "transform", "rotate"]
+    assert sast.problem_families()[:3] == ["reverse", "transform", "rotate"]  # the paper's
     status, out, _ = run_sast("generate", "transform", "--seed", "4")
     assert status == 0
     problem = sast.generate("transform", seed=4)
