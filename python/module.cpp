@@ -10,6 +10,7 @@
 #include <string>
 
 #include "casters.h"
+#include "fields.h"
 #include "interruptible.h"
 #include "params.h"
 #include "sast/core/error.h"
@@ -23,6 +24,7 @@
 
 namespace py = pybind11;
 using namespace pybind11::literals;
+using sast::python::Fields;
 using sast::python::interruptible;
 using sast::python::Params;
 
@@ -84,28 +86,31 @@ void bindData(py::module_& m) {
         "A problem of the paper's Fig. 4 (`sast generate FAMILY --seed N`): the same family "
         "and seed give the same problem.");
 
-  py::class_<PlanStats>(m, "PlanStats", "What a planner run cost.")
-      .def_readonly("solve_time", &PlanStats::solve_time, "s, search")
-      .def_readonly("simplify_time", &PlanStats::simplify_time, "s, simplification")
-      .def_readonly("raw_length", &PlanStats::raw_length, "steps before simplification")
-      .def_readonly("length", &PlanStats::length, "steps after simplification")
-      .def_readonly("nodes", &PlanStats::nodes, "arrangement tree vertices")
-      .def_readonly("stability_checks", &PlanStats::stability_checks)
-      .def_readonly("motion_plans", &PlanStats::motion_plans);
+  py::class_<PlanStats> stats(m, "PlanStats", "What a planner run cost.");
+  Fields<PlanStats>(stats, "PlanStats")
+      .readonly("solve_time", &PlanStats::solve_time, "s, search")
+      .readonly("simplify_time", &PlanStats::simplify_time, "s, simplification")
+      .readonly("raw_length", &PlanStats::raw_length, "steps before simplification")
+      .readonly("length", &PlanStats::length, "steps after simplification")
+      .readonly("nodes", &PlanStats::nodes, "arrangement tree vertices")
+      .readonly("stability_checks", &PlanStats::stability_checks)
+      .readonly("motion_plans", &PlanStats::motion_plans);
 
-  py::class_<PlanStep>(m, "PlanStep",
-                       "One pick-and-place move: TRANSIT to the pick configuration, then "
-                       "TRANSFER of `object` held at `grasp` to the place configuration.")
-      .def(py::init<>())
-      .def_readwrite("object", &PlanStep::object, "index into Problem.object_names")
-      .def_readwrite("grasp", &PlanStep::grasp, "TCP pose in the object's frame")
-      .def_readwrite("transit", &PlanStep::transit, "joint waypoints, empty hand")
-      .def_readwrite("transfer", &PlanStep::transfer, "joint waypoints, holding the object");
+  py::class_<PlanStep> step(m, "PlanStep",
+                            "One pick-and-place move: TRANSIT to the pick configuration, then "
+                            "TRANSFER of `object` held at `grasp` to the place configuration.");
+  step.def(py::init<>());
+  Fields<PlanStep>(step, "PlanStep")
+      .readwrite("object", &PlanStep::object, "index into Problem.object_names")
+      .readwrite("grasp", &PlanStep::grasp, "TCP pose in the object's frame")
+      .readwrite("transit", &PlanStep::transit, "joint waypoints, empty hand")
+      .readwrite("transfer", &PlanStep::transfer, "joint waypoints, holding the object");
 
-  py::class_<Plan>(m, "Plan",
-                   "A rearrangement plan (docs/formats.md, plan file): arrangements[k] is the "
-                   "world before steps[k]. Lists are copies: assign a whole list to change one.")
-      .def(py::init<>())
+  py::class_<Plan> plan(
+      m, "Plan",
+      "A rearrangement plan (docs/formats.md, plan file): arrangements[k] is the world before "
+      "steps[k]. Lists are copies: assign a whole list to change one.");
+  plan.def(py::init<>())
       .def_static("load", &loadPlan, "path"_a, "problem"_a, "Reads a plan file (JSON).")
       .def_static(
           "from_json",
@@ -124,17 +129,18 @@ void bindData(py::module_& m) {
           "to_json",
           [](const Plan& plan, const Problem& problem) { return planToJson(plan, problem); },
           "problem"_a, "The plan file's text.")
-      .def_readwrite("problem", &Plan::problem, "the problem's name")
-      .def_readwrite("solved", &Plan::solved)
-      .def_readwrite("seed", &Plan::seed)
-      .def_readwrite("joint_names", &Plan::joint_names, "the order of every joint vector's values")
-      .def_readwrite("stats", &Plan::stats)
-      .def_readwrite("arrangements", &Plan::arrangements)
-      .def_readwrite("steps", &Plan::steps)
       .def("__repr__", [](const Plan& p) {
         return "<sast.Plan of '" + p.problem + "': " + std::to_string(p.steps.size()) + " steps" +
                (p.solved ? "" : ", unsolved") + ">";
       });
+  Fields<Plan>(plan, "Plan")
+      .readwrite("problem", &Plan::problem, "the problem's name")
+      .readwrite("solved", &Plan::solved)
+      .readwrite("seed", &Plan::seed)
+      .readwrite("joint_names", &Plan::joint_names, "the order of every joint vector's values")
+      .readwrite("stats", &Plan::stats)
+      .readwrite("arrangements", &Plan::arrangements)
+      .readwrite("steps", &Plan::steps);
 }
 
 void bindPlanner(py::module_& m) {
@@ -199,42 +205,45 @@ void bindPlanner(py::module_& m) {
       .value("Interrupted", SastStatus::Interrupted)
       .value("MotionsInfeasible", SastStatus::MotionsInfeasible);
 
-  py::class_<SastProfile>(m, "SastProfile",
-                          "Where the time of a run went (s) and how the object moves fared.")
-      .def_readonly("sample_wait", &SastProfile::sample_wait)
-      .def_readonly("nearest", &SastProfile::nearest)
-      .def_readonly("collision", &SastProfile::collision)
-      .def_readonly("stability", &SastProfile::stability)
-      .def_readonly("grasps", &SastProfile::grasps)
-      .def_readonly("motion", &SastProfile::motion)
-      .def_readonly("samples", &SastProfile::samples)
-      .def_readonly("sample_rounds", &SastProfile::sample_rounds)
-      .def_readonly("extends", &SastProfile::extends)
-      .def_readonly("moves", &SastProfile::moves)
-      .def_readonly("collisions", &SastProfile::collisions)
-      .def_readonly("unstable", &SastProfile::unstable)
-      .def_readonly("no_grasp", &SastProfile::no_grasp)
-      .def_readonly("no_ik", &SastProfile::no_ik)
-      .def_readonly("no_straight", &SastProfile::no_straight)
-      .def_readonly("no_motion", &SastProfile::no_motion)
-      .def_readonly("edges", &SastProfile::edges)
-      .def("__str__", &profileSummary, "The one line `sast plan` prints after `profile:`.");
+  py::class_<SastProfile> profile(
+      m, "SastProfile", "Where the time of a run went (s) and how the object moves fared.");
+  profile.def("__str__", &profileSummary, "The one line `sast plan` prints after `profile:`.");
+  Fields<SastProfile>(profile, "SastProfile")
+      .readonly("sample_wait", &SastProfile::sample_wait)
+      .readonly("nearest", &SastProfile::nearest)
+      .readonly("collision", &SastProfile::collision)
+      .readonly("stability", &SastProfile::stability)
+      .readonly("grasps", &SastProfile::grasps)
+      .readonly("motion", &SastProfile::motion)
+      .readonly("samples", &SastProfile::samples)
+      .readonly("sample_rounds", &SastProfile::sample_rounds)
+      .readonly("extends", &SastProfile::extends)
+      .readonly("moves", &SastProfile::moves)
+      .readonly("collisions", &SastProfile::collisions)
+      .readonly("unstable", &SastProfile::unstable)
+      .readonly("no_grasp", &SastProfile::no_grasp)
+      .readonly("no_ik", &SastProfile::no_ik)
+      .readonly("no_straight", &SastProfile::no_straight)
+      .readonly("no_motion", &SastProfile::no_motion)
+      .readonly("edges", &SastProfile::edges);
 
-  py::class_<SastProgress>(m, "SastProgress", "Progress of a running search.")
-      .def_readonly("elapsed", &SastProgress::elapsed, "s since solve() started")
-      .def_readonly("start_tree", &SastProgress::start_tree)
-      .def_readonly("goal_tree", &SastProgress::goal_tree);
+  py::class_<SastProgress> progress(m, "SastProgress", "Progress of a running search.");
+  Fields<SastProgress>(progress, "SastProgress")
+      .readonly("elapsed", &SastProgress::elapsed, "s since solve() started")
+      .readonly("start_tree", &SastProgress::start_tree)
+      .readonly("goal_tree", &SastProgress::goal_tree);
 
-  py::class_<SastResult>(m, "SastResult", "The outcome of Sast.solve().")
-      .def_readonly("status", &SastResult::status)
-      .def_readonly("reason", &SastResult::reason, "why it is not Solved (empty when Solved)")
-      .def_readonly("plan", &SastResult::plan,
-                    "complete when Solved; its stats are filled in every case")
-      .def_readonly("profile", &SastResult::profile)
-      .def("__repr__", [](const SastResult& r) {
-        return std::string("<sast.SastResult ") + statusName(r.status) +
-               (r.reason.empty() ? "" : ": " + r.reason) + ">";
-      });
+  py::class_<SastResult> result(m, "SastResult", "The outcome of Sast.solve().");
+  Fields<SastResult>(result, "SastResult")
+      .readonly("status", &SastResult::status)
+      .readonly("reason", &SastResult::reason, "why it is not Solved (empty when Solved)")
+      .readonly("plan", &SastResult::plan,
+                "complete when Solved; its stats are filled in every case")
+      .readonly("profile", &SastResult::profile);
+  result.def("__repr__", [](const SastResult& r) {
+    return std::string("<sast.SastResult ") + statusName(r.status) +
+           (r.reason.empty() ? "" : ": " + r.reason) + ">";
+  });
 
   py::class_<Sast>(m, "Sast",
                    "The SAST planner (Algorithms 1-3) for one problem: Sast(problem, params) or "
@@ -280,23 +289,24 @@ void bindPlanner(py::module_& m) {
       .field("motion", &SimplifyParams::motion,
              "motion planning of replanned steps (MotionParams; `sast plan` uses the search's)");
 
-  py::class_<SimplifyReport>(m, "SimplifyReport",
-                             "What a simplification did and where its time went.")
-      .def_readonly("time", &SimplifyReport::time)
-      .def_readonly("tried", &SimplifyReport::tried)
-      .def_readonly("kept", &SimplifyReport::kept)
-      .def_readonly("collide", &SimplifyReport::collide)
-      .def_readonly("unstable", &SimplifyReport::unstable)
-      .def_readonly("no_motion", &SimplifyReport::no_motion)
-      .def_readonly("collision_time", &SimplifyReport::collision_time)
-      .def_readonly("stability_time", &SimplifyReport::stability_time)
-      .def_readonly("motion_time", &SimplifyReport::motion_time)
-      .def_readonly("stability_checks", &SimplifyReport::stability_checks)
-      .def_readonly("memo_hits", &SimplifyReport::memo_hits)
-      .def_readonly("motion_plans", &SimplifyReport::motion_plans)
-      .def_readonly("reused_steps", &SimplifyReport::reused_steps)
-      .def_readonly("stopped", &SimplifyReport::stopped)
-      .def("__str__", &simplifySummary, "The one line `sast plan` prints after `profile:`.");
+  py::class_<SimplifyReport> report(m, "SimplifyReport",
+                                    "What a simplification did and where its time went.");
+  report.def("__str__", &simplifySummary, "The one line `sast plan` prints after `profile:`.");
+  Fields<SimplifyReport>(report, "SimplifyReport")
+      .readonly("time", &SimplifyReport::time)
+      .readonly("tried", &SimplifyReport::tried)
+      .readonly("kept", &SimplifyReport::kept)
+      .readonly("collide", &SimplifyReport::collide)
+      .readonly("unstable", &SimplifyReport::unstable)
+      .readonly("no_motion", &SimplifyReport::no_motion)
+      .readonly("collision_time", &SimplifyReport::collision_time)
+      .readonly("stability_time", &SimplifyReport::stability_time)
+      .readonly("motion_time", &SimplifyReport::motion_time)
+      .readonly("stability_checks", &SimplifyReport::stability_checks)
+      .readonly("memo_hits", &SimplifyReport::memo_hits)
+      .readonly("motion_plans", &SimplifyReport::motion_plans)
+      .readonly("reused_steps", &SimplifyReport::reused_steps)
+      .readonly("stopped", &SimplifyReport::stopped);
 
   py::class_<PlanSimplifier>(m, "PlanSimplifier",
                              "Shortens solved plans (the paper's solution simplification).")
@@ -361,23 +371,25 @@ void bindValidate(py::module_& m) {
       .value("Transit", Phase::Transit)
       .value("Transfer", Phase::Transfer);
 
-  py::class_<ValidationResult>(m, "ValidationResult",
-                               "The validator's verdict: valid, or where and why the first "
-                               "check failed (-1: not concerned). True when valid.")
-      .def_readonly("valid", &ValidationResult::valid)
-      .def_readonly("check", &ValidationResult::check)
+  py::class_<ValidationResult> verdict(m, "ValidationResult",
+                                       "The validator's verdict: valid, or where and why the "
+                                       "first check failed (-1: not concerned). True when valid.");
+  Fields<ValidationResult>(verdict, "ValidationResult")
+      .readonly("valid", &ValidationResult::valid)
+      .readonly("check", &ValidationResult::check)
+      .readonly("arrangement", &ValidationResult::arrangement)
+      .readonly("step", &ValidationResult::step)
+      .readonly("phase", &ValidationResult::phase)
+      .readonly("waypoint", &ValidationResult::waypoint)
+      .readonly("object", &ValidationResult::object)
+      .readonly("amount", &ValidationResult::amount,
+                "how far off: displacement, distance or angle, joint value")
+      .readonly("message", &ValidationResult::message,
+                "one line, as `sast validate` prints it after `invalid: `");
+  verdict
       .def_property_readonly(
           "check_name", [](const ValidationResult& r) { return checkName(r.check); },
           "the check's name as `sast validate` prints it (\"path collision\")")
-      .def_readonly("arrangement", &ValidationResult::arrangement)
-      .def_readonly("step", &ValidationResult::step)
-      .def_readonly("phase", &ValidationResult::phase)
-      .def_readonly("waypoint", &ValidationResult::waypoint)
-      .def_readonly("object", &ValidationResult::object)
-      .def_readonly("amount", &ValidationResult::amount,
-                    "how far off: displacement, distance or angle, joint value")
-      .def_readonly("message", &ValidationResult::message,
-                    "one line, as `sast validate` prints it after `invalid: `")
       .def("__bool__", [](const ValidationResult& r) { return r.valid; })
       .def("__repr__", [](const ValidationResult& r) {
         return r.valid ? std::string("<sast.ValidationResult valid>")

@@ -7,8 +7,11 @@
 #include <pybind11/pybind11.h>
 
 #include <algorithm>
+#include <exception>
 #include <string>
 #include <vector>
+
+#include "fields.h"
 
 namespace sast::python {
 
@@ -16,7 +19,8 @@ namespace py = pybind11;
 
 /// Binds `T` with one read-write attribute per field (field()), a constructor taking the fields
 /// as keywords (an unknown one raises TypeError), one taking a dict of them (so that a dict
-/// converts to T where a T is expected), repr() and to_dict().
+/// converts to T where a T is expected), repr() and to_dict(). At the end of the chain of
+/// field() calls, requireAllBound().
 template <class T>
 class Params {
  public:
@@ -47,6 +51,11 @@ class Params {
         "The fields as a dict (nested parameter structs as dicts too).");
     name_() = name;
   }
+  ~Params() noexcept(false) {
+    if (std::uncaught_exceptions() == 0) requireAllBound<T>(fields().size(), name_().c_str());
+  }
+  Params(const Params&) = delete;
+  Params& operator=(const Params&) = delete;
 
   /// A read-write attribute `name` for the field `member`, documented by `doc`.
   template <class M>
