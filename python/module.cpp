@@ -364,7 +364,8 @@ void bindValidate(py::module_& m) {
       .value("Continuity", Check::Continuity)
       .value("PathCollision", Check::PathCollision)
       .value("Grasp", Check::Grasp)
-      .value("Execution", Check::Execution);
+      .value("Execution", Check::Execution)
+      .value("Interrupted", Check::Interrupted, "not a verdict: stopped before the checks ended");
 
   py::enum_<Phase>(m, "Phase", "A phase of a step.")
       .value("None_", Phase::None)
@@ -401,11 +402,12 @@ void bindValidate(py::module_& m) {
       [](const Problem& problem, const Plan& plan, const ValidateParams& params,
          const py::kwargs& kw) {
         const ValidateParams p = Params<ValidateParams>::with(params, kw);
-        return interruptible([&](std::atomic<bool>&) { return validatePlan(problem, plan, p); });
+        return interruptible(
+            [&](std::atomic<bool>& stop) { return validatePlan(problem, plan, p, &stop); });
       },
       "problem"_a, "plan"_a, "params"_a = ValidateParams{},
       "Checks `plan` independently of the planner (`sast validate`), with ValidateParams or "
-      "its fields as keywords. Ctrl-C raises KeyboardInterrupt once the check returns.");
+      "its fields as keywords. Ctrl-C stops it and raises KeyboardInterrupt.");
 }
 
 void bindView(py::module_& m) {

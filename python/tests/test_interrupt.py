@@ -91,3 +91,17 @@ def test_a_handled_signal_does_not_stop_the_solve(swap2):
     assert result.status == sast.SastStatus.Solved, result.reason
     assert received == [signal.SIGUSR1]
     assert_valid(swap2, result.plan)
+
+
+def test_sigint_stops_a_long_validation(swap2, swap2_solved):
+    # The replay at the slowest execution speed takes 20 s or more here (1.5 s at the default
+    # 2 rad/s, 4.6 s at 0.5 on this VM); SIGINT stops it in the static checks or in the replay.
+    timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
+    started = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        sast.validate(swap2, swap2_solved.plan, execution_speed=0.1)
+    timer.join()
+    assert time.monotonic() - started < 8.0  # a generous bound, not a timing
+    # Without the interrupt the same plan is valid (at the default speed).
+    assert sast.validate(swap2, swap2_solved.plan)

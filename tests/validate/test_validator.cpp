@@ -5,9 +5,9 @@
 
 #include <iostream>
 
-#include "support/hand_plan.h"
 #include "sast/io/problem_io.h"
 #include "sast/validate/validator.h"
+#include "support/hand_plan.h"
 
 namespace sast {
 namespace {
@@ -86,6 +86,16 @@ TEST(Validator, AcceptsACorrectPlan) {
   EXPECT_TRUE(r.valid) << r.message;
   EXPECT_EQ(r.check, Check::None);
   EXPECT_EQ(r.step, -1);
+}
+
+TEST(Validator, AnInterruptStopsTheChecksWithoutAVerdict) {
+  std::atomic<bool> interrupt{true};
+  const ValidationResult r = validatePlan(problem(), validPlan(), {}, &interrupt);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.check, Check::Interrupted);
+  EXPECT_EQ(r.message.rfind("interrupted: ", 0), 0u) << r.message;
+  interrupt = false;
+  EXPECT_TRUE(validatePlan(problem(), validPlan(), {}, &interrupt).valid);
 }
 
 TEST(Validator, RejectsAStartThatIsNotTheProblems) {

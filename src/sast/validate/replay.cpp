@@ -55,8 +55,13 @@ class KinematicPairFilter : public dc::BodyNodeCollisionFilter {
 /// The replay world and its state.
 class Replay {
  public:
-  Replay(const Problem& problem, const Robot& robot, const Plan& plan, const ValidateParams& p)
-      : problem_(problem), plan_(plan), p_(p), world_(dart::simulation::World::create("replay")) {
+  Replay(const Problem& problem, const Robot& robot, const Plan& plan, const ValidateParams& p,
+         const std::atomic<bool>* interrupt)
+      : problem_(problem),
+        plan_(plan),
+        p_(p),
+        interrupt_(interrupt),
+        world_(dart::simulation::World::create("replay")) {
     const PhysicsParams& ph = problem.physics();
     dt_ = ph.time_step;
     world_->setTimeStep(dt_);
@@ -138,6 +143,7 @@ class Replay {
   /// Moves the arm along `path` at p_.execution_speed (fastest joint), stepping the world.
   std::optional<ValidationResult> follow(int step, Phase phase, const JointPath& path) {
     for (std::size_t i = 1; i < path.size(); ++i) {
+      if (interrupt_ && *interrupt_) return interruptedResult();
       const JointVector q0 = q_;
       const double longest = (path[i] - q0).cwiseAbs().maxCoeff();
       const int n = std::max(1, static_cast<int>(std::ceil(longest / (p_.execution_speed * dt_))));
@@ -233,6 +239,7 @@ class Replay {
   const Problem& problem_;
   const Plan& plan_;
   const ValidateParams& p_;
+  const std::atomic<bool>* interrupt_;
   dart::simulation::WorldPtr world_;
   std::shared_ptr<KinematicPairFilter> filter_ = std::make_shared<KinematicPairFilter>();
   double dt_ = 0.001;
@@ -253,8 +260,8 @@ class Replay {
 }  // namespace
 
 ValidationResult replayPlan(const Problem& problem, const Robot& robot, const Plan& plan,
-                            const ValidateParams& params) {
-  return Replay(problem, robot, plan, params).run();
+                            const ValidateParams& params, const std::atomic<bool>* interrupt) {
+  return Replay(problem, robot, plan, params, interrupt).run();
 }
 
 }  // namespace sast

@@ -3,8 +3,10 @@
 // module.
 #pragma once
 
-#include "sast/core/problem.h"
+#include <atomic>
+
 #include "sast/core/plan.h"
+#include "sast/core/problem.h"
 #include "sast/robot/robot.h"
 #include "sast/validate/validator.h"
 
@@ -16,8 +18,12 @@ namespace sast {
 /// params.execution_speed; during TRANSFER the held object is driven kinematically along with
 /// the TCP; after the last step the world settles for physics().settle_time. The first moment an
 /// object that is not held is displaced more than params.execution_tolerance from its pose in
-/// the plan fails the check. `plan` must have passed the static checks.
+/// the plan fails the check. `plan` must have passed the static checks. `*interrupt` becoming
+/// true stops the replay at the next waypoint with interruptedResult().
 ValidationResult replayPlan(const Problem& problem, const Robot& robot, const Plan& plan,
-                            const ValidateParams& params);
+                            const ValidateParams& params, const std::atomic<bool>* interrupt);
+
+/// The result of checks stopped by the caller's interrupt flag (Check::Interrupted).
+ValidationResult interruptedResult();
 
 }  // namespace sast

@@ -45,10 +45,12 @@ double poseError(const Pose& a, const Pose& b) {
 /// The static checks of one plan, in the order validatePlan() documents.
 class Validator {
  public:
-  Validator(const Problem& problem, const Plan& plan, const ValidateParams& params)
+  Validator(const Problem& problem, const Plan& plan, const ValidateParams& params,
+            const std::atomic<bool>* interrupt)
       : problem_(problem),
         plan_(plan),
         p_(params),
+        interrupt_(interrupt),
         robot_(problem.robot()),
         scene_(problem, robot_, params.contact_tolerance, params.held_tolerance) {
     requireShape();
@@ -60,12 +62,17 @@ class Validator {
     if (auto r = arrangements()) return *r;
     if (auto r = stepObjects()) return *r;
     if (auto r = motions()) return *r;
-    if (p_.execute) return replayPlan(problem_, robot_, plan_, p_);
+    if (p_.execute) return replayPlan(problem_, robot_, plan_, p_, interrupt_);
     return {};
   }
 
  private:
   using Result = std::optional<ValidationResult>;
+
+  Result stopped() const {
+    if (interrupt_ && *interrupt_) return interruptedResult();
+    return std::nullopt;
+  }
 
   /// Misuse, not an invalid plan: a plan that does not even fit the problem.
   void requireShape() const {
@@ -121,6 +128,7 @@ class Validator {
   Result arrangements() {
     Simulator sim(problem_);
     for (std::size_t k = 0; k < plan_.arrangements.size(); ++k) {
+      if (auto r = stopped()) return r;
       const Arrangement& a = plan_.arrangements[k];
       if (const auto pair = scene_.arrangementCollision(a)) {
         ValidationResult r = failure(Check::ArrangementCollision,
@@ -180,6 +188,7 @@ class Validator {
     JointVector q = Eigen::Map<const Eigen::VectorXd>(problem_.robot().start.data(),
                                                       problem_.robot().start.size());
     for (std::size_t k = 0; k < plan_.steps.size(); ++k) {
+      if (auto r = stopped()) return r;
       const PlanStep& s = plan_.steps[k];
       const int step = static_cast<int>(k);
       const Arrangement& before = plan_.arrangements[k];
@@ -298,6 +307,7 @@ class Validator {
   const Problem& problem_;
   const Plan& plan_;
   const ValidateParams& p_;
+  const std::atomic<bool>* interrupt_;
   Robot robot_;
   ValidationScene scene_;
 };
@@ -330,13 +340,19 @@ const char* checkName(Check check) {
       return "grasp";
     case Check::Execution:
       return "execution";
+    case Check::Interrupted:
+      return "interrupted";
   }
   return "?";
 }
 
+ValidationResult interruptedResult() {
+  return failure(Check::Interrupted, "stopped by the caller before the checks ended");
+}
+
 ValidationResult validatePlan(const Problem& problem, const Plan& plan,
-                              const ValidateParams& params) {
-  return Validator(problem, plan, params).run();
+                              const ValidateParams& params, const std::atomic<bool>* interrupt) {
+  return Validator(problem, plan, params, interrupt).run();
 }
 
 }  // namespace sast

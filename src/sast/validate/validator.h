@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <atomic>
 #include <string>
 
-#include "sast/core/problem.h"
 #include "sast/core/plan.h"
+#include "sast/core/problem.h"
 
 namespace sast {
 
@@ -52,6 +53,9 @@ enum class Check {
   PathCollision,         ///< the arm or the held object collides along a path
   Grasp,                 ///< the pick or place configuration does not put the TCP at the grasp
   Execution,             ///< replaying the plan in physics moves an object that is not held
+  /// Not a verdict: the caller's interrupt flag stopped the checks before they ended (valid is
+  /// false, the plan was not judged).
+  Interrupted,
 };
 
 /// The name of a check, as `sast validate` prints it ("path collision").
@@ -80,7 +84,10 @@ struct ValidationResult {
 /// object attached to the TCP), the pick and place configurations at the grasp; then (when
 /// params.execute) a replay in physics where no object but the held one may move. Stops at the
 /// first failure. Throws InputError when the plan does not fit the problem (sizes, indices).
+/// `*interrupt` becoming true (Ctrl-C) stops the checks between arrangements, steps and replayed
+/// waypoints with check Interrupted.
 ValidationResult validatePlan(const Problem& problem, const Plan& plan,
-                              const ValidateParams& params = {});
+                              const ValidateParams& params = {},
+                              const std::atomic<bool>* interrupt = nullptr);
 
 }  // namespace sast
