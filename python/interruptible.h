@@ -10,6 +10,9 @@
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <utility>
 
@@ -63,5 +66,28 @@ auto interruptible(Call call) -> decltype(call(std::declval<std::atomic<bool>&>(
   if (error) std::rethrow_exception(error);
   return std::move(*result);
 }
+
+/// While it lives, `object` (a planner, which owns its simulator and motion planner and so runs
+/// one call at a time) is busy: a second one on it, from another Python thread meanwhile,
+/// raises RuntimeError instead of sharing it. Created with the GIL held.
+class OneCallAtATime {
+ public:
+  OneCallAtATime(const void* object, const char* call) : object_(object) {
+    if (!busy().insert(object).second)
+      throw std::runtime_error(std::string(call) +
+                               ": this object is running a call in another thread already");
+  }
+  ~OneCallAtATime() { busy().erase(object_); }
+  OneCallAtATime(const OneCallAtATime&) = delete;
+  OneCallAtATime& operator=(const OneCallAtATime&) = delete;
+
+ private:
+  // Guarded by the GIL: only ever touched by a thread holding it.
+  static std::set<const void*>& busy() {
+    static std::set<const void*> objects;
+    return objects;
+  }
+  const void* object_;
+};
 
 }  // namespace sast::python

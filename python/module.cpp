@@ -26,6 +26,7 @@ namespace py = pybind11;
 using namespace pybind11::literals;
 using sast::python::Fields;
 using sast::python::interruptible;
+using sast::python::OneCallAtATime;
 using sast::python::Params;
 
 namespace sast {
@@ -255,6 +256,7 @@ void bindPlanner(py::module_& m) {
       .def(
           "solve",
           [](Sast& self, const std::optional<py::function>& progress) {
+            const OneCallAtATime busy(&self, "Sast.solve()");
             Sast::ProgressFn report;
             std::optional<py::error_already_set> raised;
             SastResult result = interruptible([&](std::atomic<bool>& stop) {
@@ -318,6 +320,7 @@ void bindPlanner(py::module_& m) {
       .def(
           "simplify",
           [](PlanSimplifier& self, const Plan& plan, std::uint64_t seed) {
+            const OneCallAtATime busy(&self, "PlanSimplifier.simplify()");
             return interruptible([&](std::atomic<bool>& stop) {
               SimplifyReport report;
               Plan shorter = self.simplify(plan, seed, &report, &stop);

@@ -105,3 +105,34 @@ def test_sigint_stops_a_long_validation(swap2, swap2_solved):
     assert time.monotonic() - started < 8.0  # a generous bound, not a timing
     # Without the interrupt the same plan is valid (at the default speed).
     assert sast.validate(swap2, swap2_solved.plan)
+
+
+def test_a_planner_runs_one_call_at_a_time():
+    planner = sast.Sast(sast.Problem.from_dict(unreachable_dict()), seed=1, time_limit=TIME_LIMIT)
+    running, stop = threading.Event(), threading.Event()
+    outcome = []
+
+    class Stop(Exception):
+        pass
+
+    def progress(p):
+        running.set()
+        if stop.is_set():
+            raise Stop()
+
+    def solve():
+        try:
+            planner.solve(progress=progress)
+        except Stop:
+            outcome.append("stopped")
+
+    thread = threading.Thread(target=solve)
+    thread.start()
+    try:
+        assert running.wait(60)
+        with pytest.raises(RuntimeError, match="another thread"):
+            planner.solve()  # instead of sharing the planner's simulator and motion planner
+    finally:
+        stop.set()
+        thread.join(60)
+    assert outcome == ["stopped"]
