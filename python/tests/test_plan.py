@@ -140,3 +140,12 @@ def test_html_view(swap2, swap2_solved, tmp_path):
     scene = json.loads(sast.scene_json(swap2, swap2_solved.plan, {"max_joint_step": 0.1}))
     assert scene["format"] == "sast-view/1"
     assert len(scene["plan"]["steps"]) == len(swap2_solved.plan.steps)
+
+
+def test_a_plan_of_another_problem_raises_input_error(swap2_solved):
+    # Raised in the worker thread of a long call, raised again in the caller's.
+    reverse3 = sast.Problem.load(data("planner/reverse3.yaml"))
+    with pytest.raises(sast.InputError, match=r"2 poses for 3 objects"):
+        sast.validate(reverse3, swap2_solved.plan)
+    with pytest.raises(sast.InputError):
+        sast.PlanSimplifier(reverse3).simplify(swap2_solved.plan)
