@@ -52,6 +52,12 @@ if(SAST_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+# libFuzzer targets of the loaders (scripts/fuzz: clang only).
+option(SAST_FUZZ "Build the fuzz targets of tests/fuzz (needs clang)" OFF)
+if(SAST_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

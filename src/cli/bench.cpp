@@ -3,7 +3,6 @@
 // a Markdown summary (Tables I-III).
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -28,21 +27,13 @@ struct BenchOptions {
   std::string summary;  ///< empty: stdout
 };
 
-/// Fails before hours of benchmarking when an output file could not be written at the end.
-void checkWritable(const std::string& path, const std::string& option) {
-  if (path.empty()) return;
-  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
-  if (!std::filesystem::is_directory(dir)) {
-    throw InputError(path + ": " + option + ": directory " + dir.string() + " does not exist");
-  }
-}
-
 int runBench(BenchOptions opts) {
   opts.params.motion_checks = !opts.no_motion_checks;
   if (opts.uniform_orientations) opts.params.orientation = SampleOrientation::Uniform;
   opts.params.simplify = !opts.no_simplify;
-  checkWritable(opts.log, "--log");
-  checkWritable(opts.summary, "--summary");
+  // Before hours of benchmarking, not after: the files it could not write.
+  if (!opts.log.empty()) checkOutputPath(opts.log, "--log");
+  if (!opts.summary.empty()) checkOutputPath(opts.summary, "--summary");
   Benchmark bench(opts.inputs, opts.params);
 
   BenchExperiment experiment;
@@ -78,7 +69,7 @@ int runBench(BenchOptions opts) {
     writeFileAtomically(opts.summary, summary);
     std::cerr << "wrote " << opts.summary << "\n";
   }
-  return kOk;
+  return interrupted ? kInterrupted : kOk;
 }
 
 }  // namespace
@@ -95,17 +86,17 @@ void addBench(CLI::App& app, int& status) {
       ->required();
   cmd->add_option("--trials", opts->params.trials, "runs per family or problem file")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(inRange(1, kMaxTrials));
   cmd->add_option("--timeout", opts->params.timeout, "search time limit per run (s)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(inRange(kMinTimeout, kMaxTimeout, " s"));
   cmd->add_option("--seed", opts->params.seed,
                   "trial t (from 0) uses seed + t for the generated problem and the planner")
       ->capture_default_str()
       ->check(CLI::Validator(seedError, "UINT"));
   cmd->add_option("--threads", opts->params.threads, "threads sampling stable arrangements")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(inRange(1, kMaxThreads));
   cmd->add_flag("--uniform-orientations", opts->uniform_orientations, kUniformOrientationsHelp);
   cmd->add_flag("--no-motion-checks", opts->no_motion_checks,
                 "only the paper's ablation: search without TRANSIT/TRANSFER, plan the motions "

@@ -14,6 +14,7 @@ enum Status : int {
   kMalformed = 2,  ///< unreadable or malformed input, bad arguments
   kNoPlan = 3,     ///< no plan within the time limit
   kInternal = 4,   ///< an internal error (a bug): not the user's input
+  kInterrupted = 130,  ///< `bench` stopped by Ctrl-C (SIGINT), after writing the runs done
 };
 
 /// `sast check PROBLEM`: are start and goal collision-free and stable?
@@ -22,6 +23,15 @@ void addCheck(CLI::App& app, int& status);
 /// alone would wrap "-1" around to 2^64 - 1 and saturate overflowing values, so seeds are
 /// checked as plain digits.
 std::string seedError(const std::string& text);
+
+/// A CLI11 check that a number lies in [lo, hi] (docs/formats.md lists each option's range);
+/// its message is rangeError()'s.
+CLI::Validator inRange(double lo, double hi, const std::string& unit = "");
+
+/// Valid ranges of the options of `sast plan` and `sast bench` (docs/formats.md).
+inline constexpr double kMinTimeout = 1e-3, kMaxTimeout = 1e6;  ///< s, --timeout
+inline constexpr int kMaxThreads = 64;                         ///< --threads, from 1
+inline constexpr int kMaxTrials = 100000;                      ///< --trials, from 1
 
 /// Help of --uniform-orientations, a flag of `sast plan` and `sast bench`.
 inline constexpr const char* kUniformOrientationsHelp =

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "sast/io/file_io.h"
 #include "sast/io/problem_io.h"
 #include "sast/problems/generators.h"
 
@@ -40,6 +41,7 @@ void addGenerate(CLI::App& app, int& status) {
       ->check(CLI::Validator(seedError, "UINT"));
   cmd->add_option("-o,--output", opts->output, "output file (default: stdout)");
   cmd->callback([opts, &status] {
+    if (!opts->output.empty()) checkOutputPath(opts->output, "--output");
     const Problem problem = generate(opts->family, opts->seed);
     if (opts->output.empty()) {
       std::cout << problemToYaml(problem);

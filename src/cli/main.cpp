@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kMalformed;
   } catch (const sast::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    // One line of bounded length, whatever the message quotes from the input.
+    std::cerr << "error: " << sast::printable(e.what(), 1000) << "\n";
     return kMalformed;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what()

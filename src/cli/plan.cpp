@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/terminal.h"
 #include "sast/core/error.h"
+#include "sast/io/file_io.h"
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
 #include "sast/io/problem_io.h"
@@ -37,6 +38,8 @@ int runPlan(const PlanOptions& opts) {
     throw InputError(
         "--html: this sast was built without the HTML viewer (-DSAST_WITH_VIEWER=OFF)");
   }
+  if (!opts.output.empty()) checkOutputPath(opts.output, "--output");
+  if (!opts.html.empty()) checkOutputPath(opts.html, "--html");
   const Problem problem = loadProblem(opts.problem);
   SastParams params;
   params.time_limit = opts.timeout;
@@ -115,12 +118,13 @@ void addPlan(CLI::App& app, int& status) {
                   "complete plan is found");
   cmd->add_option("--seed", opts->seed,
                   "random seed (default: drawn at random and reported); with --threads 1 the "
-                  "same seed gives the same search");
+                  "same seed gives the same search")
+      ->check(CLI::Validator(seedError, "UINT"));
   cmd->add_option("--timeout", opts->timeout, "search time limit (s)")
-      ->check(CLI::PositiveNumber)
+      ->check(inRange(kMinTimeout, kMaxTimeout, " s"))
       ->capture_default_str();
   cmd->add_option("--threads", opts->threads, "threads sampling stable arrangements")
-      ->check(CLI::PositiveNumber)
+      ->check(inRange(1, kMaxThreads))
       ->capture_default_str();
   cmd->add_option("--simplify-time", opts->simplify_time,
                   "simplification time limit (s): the shortest plan found by then is kept "

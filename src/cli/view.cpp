@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "cli/commands.h"
+#include "sast/io/file_io.h"
 #include "sast/io/problem_io.h"
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
@@ -24,8 +25,9 @@ void addView(CLI::App& app, int& status) {
   cmd->add_option("--max-joint-step", params->max_joint_step,
                   "largest joint motion (rad) between two frames of the animation")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(inRange(HtmlViewParams::kMinMaxJointStep, HtmlViewParams::kMaxMaxJointStep, " rad"));
   cmd->callback([=, &status] {
+    checkOutputPath(*output, "--output");
     const Problem problem = loadProblem(*problem_path);
     std::optional<Plan> plan;
     if (!plan_path->empty()) plan = loadPlan(*plan_path, problem);

@@ -110,13 +110,32 @@ TEST_F(BenchCli, BadInputExitsWithStatusTwoBeforeRunning) {
         Case{"bench reverse --seed -1" + out, "-1"}, Case{"bench reverse reverse" + out, "twice"},
         Case{"bench reverse --log '" + (dir_ / "no-such-dir" / "b.log").string() + "'",
              "no-such-dir"},
-        Case{"bench" + out, "inputs"}}) {
+        Case{"bench" + out, "inputs"}, Case{"bench reverse --threads 1000" + out, "threads"},
+        Case{"bench reverse --summary '" + dir_.string() + "'", "is a directory"},
+        Case{"bench reverse --trials 1e9" + out, "trials"}}) {
     const CliResult r = sast(c.args);
     EXPECT_EQ(r.status, 2) << c.args;
     EXPECT_NE(r.err.find(c.mention), std::string::npos) << c.args << ": " << r.err;
     EXPECT_EQ(r.err.find("runs in"), std::string::npos) << c.args << ": " << r.err;
     EXPECT_FALSE(fs::exists(log)) << c.args;
   }
+}
+
+// Ctrl-C during a benchmark: the runs done are written, and the exit status says it was
+// interrupted (it was 0).
+TEST_F(BenchCli, InterruptedBenchWritesTheRunsDoneAndExitsNonZero) {
+  const fs::path summary = dir_ / "bench.md", log = dir_ / "bench.log";
+  const std::string cmd = "'" + std::string(SAST_EXECUTABLE) + "' bench '" + kSwap +
+                          "' --trials 1000 --timeout 3 --no-motion-checks --summary '" +
+                          summary.string() + "' --log '" + log.string() + "' 2>'" +
+                          (dir_ / "err").string() + "' & pid=$!; sleep 10; kill -INT $pid; " +
+                          "wait $pid";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 130) << readText(dir_ / "err");
+  EXPECT_NE(readText(dir_ / "err").find("interrupted: "), std::string::npos);
+  EXPECT_NE(readText(summary).find("## Table I"), std::string::npos);
+  EXPECT_TRUE(fs::exists(log));
 }
 
 }  // namespace

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `sast check` run as a user runs it: the built executable, its output and exit statuses.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
 
 #include "support/run_sast.h"
 
@@ -115,7 +119,7 @@ TEST_F(CheckCli, WrongType) {
 
 TEST_F(CheckCli, NegativeSize) {
   expectMalformed(edited(kStack, "size: [0.05, 0.05, 0.05]", "size: [0.05, -0.05, 0.05]"),
-                  "objects[0].size", "positive");
+                  "objects[0].size", "outside the valid range");
 }
 
 TEST_F(CheckCli, NotANumber) {
@@ -135,6 +139,55 @@ TEST_F(CheckCli, MissingStartPose) {
 
 TEST_F(CheckCli, MissingFile) {
   expectMalformed(dir_ / "none.yaml", "none.yaml", "cannot open file");
+}
+
+// Issue 15: values DART aborted on, or that hung or overflowed the step count, are refused.
+TEST_F(CheckCli, ValuesThePhysicsCannotHonour) {
+  expectMalformed(edited(kStack, "mass: 0.1}", "mass: 1e-12}"), "objects[0].mass",
+                  "outside the valid range [0.001, 1000] kg");
+  expectMalformed(edited(kStack, "size: [0.05, 0.05, 0.05]", "size: [0.05, 1e20, 0.05]"),
+                  "objects[0].size", "outside the valid range");
+  expectMalformed(edited(kStack, "name: cube-stack\n", "name: cube-stack\nphysics: {settle_time: 1e16}\n"),
+                  "physics.settle_time", "outside the valid range");
+}
+
+TEST_F(CheckCli, OnlyRegularFilesAreRead) {
+  expectMalformed(dir_, dir_.string(), "is a directory");
+  const fs::path fifo = dir_ / "fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expectMalformed(fifo, "fifo.yaml", "is not a regular file");  // and does not block
+  const CliResult r = check("/dev/zero");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: /dev/zero: is not a regular file (a FIFO, socket or device)\n");
+}
+
+TEST_F(CheckCli, LongFileNamesAreShortened) {
+  const std::string name(200, 'x');
+  fs::create_directories(dir_ / name / name);
+  const CliResult r = check(dir_ / name / name / "p.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_LT(r.err.size(), 120u) << r.err;
+  EXPECT_NE(r.err.find("xxx...xxx"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("p.yaml: cannot open file"), std::string::npos) << r.err;
+}
+
+// Out of memory while loading names the file (it was "error: std::bad_alloc"). The address space
+// limit does not combine with AddressSanitizer's shadow memory: skipped in the sanitizer build.
+TEST_F(CheckCli, OutOfMemoryNamesTheFile) {
+  if (std::getenv("ASAN_OPTIONS")) GTEST_SKIP() << "ulimit -v and ASan";
+  const fs::path big = dir_ / "big.yaml";
+  {
+    std::ofstream out(big);
+    out << "name: big\nobjects:\n";
+    for (int i = 0; i < 2000000; ++i) out << "  - [1, 2, 3, 4, 5, 6, 7, 8]\n";
+  }
+  const std::string cmd = "ulimit -v 600000; '" + std::string(SAST_EXECUTABLE) + "' check '" +
+                          big.string() + "' 2>'" + (dir_ / "err").string() + "'";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  EXPECT_EQ(readText(dir_ / "err").rfind("error: " + big.string() + ": out of memory", 0), 0u)
+      << readText(dir_ / "err");
 }
 
 TEST_F(CheckCli, MissingArgument) {

@@ -115,6 +115,16 @@ TEST_F(PlanCli, MalformedInputExitsTwo) {
   EXPECT_EQ(plan(path("missing.yaml")), 2);
   EXPECT_EQ(plan(kData + "swap2.yaml --timeout -1"), 2);
   EXPECT_EQ(plan(kData + "swap2.yaml --threads 0"), 2);
+  // Issue 15: every option is validated; outputs before the search starts.
+  for (const std::string& bad :
+       {std::string("--seed -1"), std::string("--seed 18446744073709551616"),
+        std::string("--threads 100000"), std::string("--timeout inf"),
+        std::string("--timeout 1e300"), "-o " + path("no-dir/plan.json"),
+        "-o " + path("ok.json") + " --html " + path("no-dir/x.html"), "--html " + dir_.string()}) {
+    EXPECT_EQ(plan(kData + "swap2.yaml " + bad), 2) << bad;
+    EXPECT_EQ(out, "") << bad;  // nothing solved
+    EXPECT_FALSE(fs::exists(path("ok.json"))) << bad;
+  }
 }
 
 TEST_F(PlanCli, NoPlanWithinTheTimeLimitExitsThreeWithoutAPlan) {

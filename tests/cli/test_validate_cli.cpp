@@ -97,6 +97,14 @@ TEST_F(ValidateCli, MalformedInputIsStatus2WithTheFileAndKey) {
 
   const std::string good = write("plan.json", planToJson(plan(), problem()));
   EXPECT_EQ(validate(kProblem + " " + good + " --resolution -1"), 2);
+  // 1e-12 overflowed the interpolation count (only segment ends were checked); 1e-10 never ended.
+  EXPECT_EQ(validate(kProblem + " " + good + " --resolution 1e-12"), 2);
+  EXPECT_NE(err_.find("--resolution: 1e-12 is outside the valid range [0.0001, 0.1] rad"),
+            std::string::npos)
+      << err_;
+  EXPECT_EQ(validate(kProblem + " " + good + " --execution-speed 1e-300"), 2);
+  EXPECT_EQ(validate(kProblem + " " + good + " --pose-tolerance inf"), 2);
+  EXPECT_EQ(validate(kProblem + " " + good + " --max-joint-step nan"), 2);
   EXPECT_EQ(validate(kProblem), 2);
 }
 

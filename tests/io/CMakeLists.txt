@@ -1,4 +1,4 @@
 # SPDX-License-Identifier: BSD-3-Clause
-sast_test(test_io test_problem_io.cpp test_plan_io.cpp test_html_view.cpp)
+sast_test(test_io test_problem_io.cpp test_plan_io.cpp test_html_view.cpp test_file_io.cpp)
 target_link_libraries(test_io PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_io sast_cli)  # the html view test runs the built executable

@@ -96,7 +96,8 @@ TEST(PlanIo, SavesAtomicallyAndLoads) {
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "plan.json").string();
   savePlan(samplePlan(), problem(), path);
-  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1)
+      << "no temporary file left beside it";
   expectSamePlan(samplePlan(), loadPlan(path, problem()));
   std::filesystem::remove_all(dir);
 }
@@ -206,6 +207,45 @@ TEST(PlanIo, RejectsArrangementCountMismatch) {
               "one more arrangement than steps");
   expectError(edited([](Json& d) { d["steps"].erase(0); }), "arrangements",
               "one more arrangement than steps");
+}
+
+// Issue 15: values that the plan loader used to take, and what they did.
+TEST(PlanIo, RejectsValuesOutsideTheirRanges) {
+  // A quaternion whose norm overflows used to be read as the identity (a plan 120 degrees off
+  // its start then validated).
+  expectError(edited([](Json& d) { d["arrangements"][0]["c0"]["quat"] = {0, 1e200, 0, 1e200}; }),
+              "arrangements[0].c0.quat", "quaternion norm inf is outside the valid range");
+  expectError(edited([](Json& d) { d["steps"][0]["grasp"]["quat"] = {0, 0, 0, 1e-9}; }),
+              "steps[0].grasp.quat", "cannot be normalised");
+  expectError(edited([](Json& d) { d["arrangements"][1]["can"]["xyz"] = {0.5, 0, 1e300}; }),
+              "arrangements[1].can.xyz", "1e+300 is outside the valid range [-100, 100] m");
+  expectError(edited([](Json& d) { d["steps"][1]["transfer"][0][3] = -1e9; }),
+              "steps[1].transfer[0]", "outside the valid range [-100, 100]");
+  expectError(edited([](Json& d) { d["stats"]["nodes"] = 4294967296ull; }), "stats.nodes",
+              "must be at most 2147483647");
+  expectError(edited([](Json& d) { d["stats"]["solve_time"] = -1; }), "stats.solve_time",
+              "must not be negative");
+}
+
+// A plan nested 10^6 deep crashed `sast validate` (stack overflow): the depth is bounded.
+TEST(PlanIo, RejectsDeepNesting) {
+  const std::string deep = std::string(1000000, '[') + std::string(1000000, ']');
+  const std::string text = edited([](Json&) {}).replace(1, 0, "\"x\": " + deep + ", ");
+  expectError(text, "(top level)", "malformed JSON: nested deeper than 32 levels");
+  expectError(std::string(40, '[') + std::string(40, ']'), "(top level)", "nested deeper");
+}
+
+TEST(PlanIo, LongNamesAreShortenedInMessages) {
+  const std::string name(100000, 'n');
+  std::string msg;
+  try {
+    parsePlan(edited([&](Json& d) { d["steps"][0]["object"] = name; }), name + ".json", problem());
+  } catch (const InputError& e) {
+    msg = e.what();
+  }
+  EXPECT_LT(msg.size(), 300u) << msg;
+  EXPECT_NE(msg.find("nnn...nnn"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("steps[0].object: no object named"), std::string::npos) << msg;
 }
 
 }  // namespace

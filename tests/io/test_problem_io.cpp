@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sast/core/error.h"
+#include "sast/core/limits.h"
 #include "sast/io/problem_io.h"
 
 namespace sast {
@@ -171,9 +172,9 @@ TEST(ProblemIo, WrongTypes) {
 
 TEST(ProblemIo, BadValues) {
   expectError(edited("size: [0.05, 0.05, 0.05]", "size: [0.05, -0.05, 0.05]"), "objects[0].size",
-              "positive");
-  expectError(edited("radius: 0.015", "radius: 0"), "obstacles[1].radius", "positive");
-  expectError(edited("mass: 0.2", "mass: -1"), "objects[1].mass", "positive");
+              "-0.05 is outside the valid range [0.001, 100] m");
+  expectError(edited("radius: 0.015", "radius: 0"), "obstacles[1].radius", "valid range");
+  expectError(edited("mass: 0.2", "mass: -1"), "objects[1].mass", "valid range");
   expectError(edited("xyz: [0.5, 0.0, 0.025]", "xyz: [0.5, .nan, 0.025]"), "start.c0.xyz[1]",
               "finite");
   expectError(edited("friction: 0.8", "friction: .inf"), "physics.friction", "finite");
@@ -184,6 +185,80 @@ TEST(ProblemIo, BadValues) {
               "goal.c0", "not both");
   expectError(edited("min: [0.30, -0.35, 0.00]", "min: [0.80, -0.35, 0.00]"), "workspace",
               "min must not exceed max");
+}
+
+// Values the physics cannot honour (issue 15: DART aborts, hangs, step counts that overflow):
+// each is an error naming its key, before anything is simulated.
+TEST(ProblemIo, ValuesOutsideTheirRanges) {
+  const auto range = [](const std::string& from, const std::string& to, const std::string& key) {
+    expectError(edited(from, to), key, "outside the valid range");
+  };
+  range("mass: 0.1", "mass: 1e-12", "objects[0].mass");
+  range("mass: 0.1", "mass: 1e-9", "objects[0].mass");
+  range("mass: 0.2", "mass: 1e300", "objects[1].mass");
+  range("size: [0.05, 0.05, 0.05]", "size: [0.05, 1e20, 0.05]", "objects[0].size");
+  range("size: [1.0, 1.2, 0.1]", "size: [1.0, 1.2, 1e308]", "obstacles[0].size");
+  range("radius: 0.03", "radius: 0.0001", "objects[1].radius");
+  range("length: 0.1, mass", "length: 200, mass", "objects[1].length");
+  range("time_step: 0.001", "time_step: 1e-6", "physics.time_step");
+  range("time_step: 0.001", "time_step: 1e-300", "physics.time_step");
+  range("time_step: 0.001", "time_step: 0.1", "physics.time_step");
+  range("settle_time: 1.0", "settle_time: 1e16", "physics.settle_time");
+  range("settle_time: 1.0", "settle_time: 1e6", "physics.settle_time");
+  range("settle_time: 1.0", "settle_time: 0.0001", "physics.settle_time");  // < time_step
+  range("displacement_tolerance: 0.005", "displacement_tolerance: 5", "physics.displacement_tolerance");
+  range("friction: 0.8", "friction: 1e9", "physics.friction");
+  range("friction: 0.8", "friction: -0.1", "physics.friction");
+  range("xyz: [0.5, 0.0, 0.025]", "xyz: [0.5, 0.0, 1e300]", "start.c0.xyz");
+  range("xyz: [0.5, 0.0, 0.125]", "xyz: [1e15, 0.0, 0.125]", "goal.c0.xyz");
+  range("pose: {xyz: [0.5, 0, -0.05]}", "pose: {xyz: [0.5, 0, -101]}", "obstacles[0].pose.xyz");
+  range("max: [0.75,  0.35, 0.35]", "max: [0.75,  0.35, 1e9]", "workspace.max");
+  range("start: [0, -0.785", "start: [1e6, -0.785", "robot.start[0]");
+  range("base: {xyz: [0, 0, 0]}", "base: {xyz: [0, 0, 500]}", "robot.base.xyz");
+  expectError(edited("rpy: [0, 0, 0.3]", "rpy: [0, 0, 1e300]"), "obstacles[2].pose.rpy",
+              "angles must lie within [-10, 10] rad");
+}
+
+// A quaternion whose norm overflows normalises to zero, which would be read as the identity.
+TEST(ProblemIo, QuaternionsThatCannotBeNormalised) {
+  expectError(edited("quat: [0, 0, 0.3826834, 0.9238795]", "quat: [0, 1e200, 0, 1e200]"),
+              "start.can.quat", "quaternion norm inf is outside the valid range [1e-06, 1e+06]");
+  expectError(edited("quat: [0, 0, 0.3826834, 0.9238795]", "quat: [0, 0, 1e-7, 0]"),
+              "start.can.quat", "cannot be normalised");
+  // Within the range the quaternion is normalised: [0, 0, 2 sin(pi/8), 2 cos(pi/8)] is 45 deg.
+  const Problem p = parseProblem(
+      edited("quat: [0, 0, 0.3826834, 0.9238795]", "quat: [0, 0, 0.7653668, 1.847759]"), "x.yaml");
+  EXPECT_NEAR(rotationAngle(p.start()[1], Pose::Identity()), M_PI / 4, 1e-6);
+}
+
+TEST(ProblemIo, TooManyObjects) {
+  std::string objects, start, goal;
+  for (std::size_t i = 0; i <= limits::kMaxObjects; ++i) {
+    const std::string name = "o" + std::to_string(i);
+    objects += "  - {name: " + name + ", shape: sphere, radius: 0.01}\n";
+    start += "  " + name + ": {xyz: [0, 0, 0]}\n";
+  }
+  std::string text = readText(kFile);
+  text = text.substr(0, text.find("objects:")) + "objects:\n" + objects + "start:\n" + start +
+         "goal:\n" + start;
+  expectError(text, "objects", "1001 objects, at most 1000 are supported");
+}
+
+// Names and keys from the file are echoed shortened and on one line.
+TEST(ProblemIo, LongAndMultilineNamesAreShortenedInMessages) {
+  const std::string name(100000, 'x');
+  const std::string unknown = parseError(edited("shape: sphere", "shape: " + name));
+  EXPECT_LT(unknown.size(), 200u) << unknown;
+  EXPECT_NE(unknown.find("obstacles[1].shape: unknown shape 'xxx"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("...xxx"), std::string::npos) << unknown;
+  const std::string multiline = parseError(edited("friction: 0.8", "\"a\\nb\": 0.8"));
+  EXPECT_NE(multiline.find("physics.a\\nb: unknown key"), std::string::npos) << multiline;
+  EXPECT_EQ(multiline.find('\n'), std::string::npos) << multiline;
+}
+
+TEST(ProblemIo, UrdfThatIsNoRegularFile) {
+  expectError(edited("model: panda", "urdf: /dev/zero\n  arm_joints: [j1]\n  tcp_link: t"),
+              "robot.urdf", "'/dev/zero' is not a regular file");
 }
 
 TEST(ProblemIo, DuplicateNames) {
@@ -212,7 +287,7 @@ TEST(ProblemIo, DirectoryIsNoProblemFile) {
     loadProblem(dir);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a problem file");
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a file");
   }
 }
 

@@ -2,6 +2,10 @@
 #include "sast/core/pose.h"
 
 #include <cassert>
+#include <cmath>
+
+#include "sast/core/error.h"
+#include "sast/core/limits.h"
 
 namespace sast {
 
@@ -20,6 +24,23 @@ Pose poseFromXyzQuat(const Eigen::Vector3d& xyz, const Eigen::Quaterniond& q) {
   p.linear() = q.normalized().toRotationMatrix();
   p.translation() = xyz;
   return p;
+}
+
+std::string poseDefect(const Pose& p) {
+  const Eigen::Vector3d t = p.translation();
+  for (int i = 0; i < 3; ++i)
+    if (const std::string e = rangeError(t[i], -limits::kMaxCoordinate, limits::kMaxCoordinate, " m");
+        !e.empty())
+      return ".xyz: " + e;
+  const Eigen::Matrix3d r = p.linear();
+  if (!r.allFinite() || !(r.transpose() * r).isIdentity(1e-6) || !(r.determinant() > 0))
+    return ": the rotation is not a rotation matrix";
+  return "";
+}
+
+std::string quaternionError(const Eigen::Quaterniond& q) {
+  const std::string e = rangeError(q.norm(), limits::kMinQuatNorm, limits::kMaxQuatNorm);
+  return e.empty() ? e : "quaternion norm " + e + ": it cannot be normalised reliably";
 }
 
 double rotationAngle(const Pose& a, const Pose& b) {

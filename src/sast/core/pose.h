@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 namespace sast {
@@ -14,6 +15,15 @@ Pose poseFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy);
 
 /// Builds a pose from a translation and a unit quaternion.
 Pose poseFromXyzQuat(const Eigen::Vector3d& xyz, const Eigen::Quaterniond& q);
+
+/// Empty when `p` can be a pose of a problem or plan: its position within
+/// limits::kMaxCoordinate, its rotation a finite rotation matrix; else what is wrong with it, as
+/// ".xyz: ..." or ": ..." to append to the pose's key path.
+std::string poseDefect(const Pose& p);
+
+/// Empty when the quaternion `q` of a file can be normalised: its norm within
+/// [limits::kMinQuatNorm, limits::kMaxQuatNorm] (a norm that overflows is outside); else why not.
+std::string quaternionError(const Eigen::Quaterniond& q);
 
 /// Rotation angle (radians, in [0, pi]) of the relative rotation between two poses.
 double rotationAngle(const Pose& a, const Pose& b);

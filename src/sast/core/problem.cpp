@@ -57,61 +57,96 @@ const char* shapeTypeName(Shape::Type type) {
 namespace {
 
 void checkShape(const Shape& s, const std::string& where) {
-  const auto positive = [&](double v, const std::string& key) {
-    if (!(std::isfinite(v) && v > 0.0))
-      throw InputError(where + "." + key + ": must be a positive finite number");
+  const auto size = [&](double v, const std::string& key) {
+    requireInRange(v, limits::kMinSize, limits::kMaxSize, where + "." + key, " m");
   };
   switch (s.type) {
     case Shape::Type::Box:
-      for (int i = 0; i < 3; ++i) positive(s.size[i], "size");
+      for (int i = 0; i < 3; ++i) size(s.size[i], "size");
       break;
     case Shape::Type::Sphere:
-      positive(s.radius, "radius");
+      size(s.radius, "radius");
       break;
     case Shape::Type::Cylinder:
-      positive(s.radius, "radius");
-      positive(s.length, "length");
+      size(s.radius, "radius");
+      size(s.length, "length");
       break;
   }
+}
+
+void checkPose(const Pose& p, const std::string& where) {
+  const std::string e = poseDefect(p);
+  if (!e.empty()) throw InputError(where + e);
+}
+
+void checkArrangement(const Arrangement& a, const std::vector<Object>& objects,
+                      const std::string& where) {
+  for (std::size_t i = 0; i < a.size() && i < objects.size(); ++i)
+    checkPose(a[i], where + "." + printable(objects[i].name));
 }
 
 }  // namespace
 
 Problem::Problem(Data data) : d_(std::move(data)) {
+  if (d_.objects.size() > limits::kMaxObjects)
+    throw InputError("objects: " + std::to_string(d_.objects.size()) +
+                     " objects, at most " + std::to_string(limits::kMaxObjects) + " are supported");
+  if (d_.obstacles.size() > limits::kMaxObstacles)
+    throw InputError("obstacles: " + std::to_string(d_.obstacles.size()) + " obstacles, at most " +
+                     std::to_string(limits::kMaxObstacles) + " are supported");
   std::set<std::string> names;
   const auto unique = [&](const std::string& name, const std::string& where) {
     if (name.empty()) throw InputError(where + ".name: must not be empty");
     if (!names.insert(name).second)
-      throw InputError(where + ".name: duplicate name '" + name + "'");
+      throw InputError(where + ".name: duplicate name '" + printable(name) + "'");
   };
   for (std::size_t i = 0; i < d_.obstacles.size(); ++i) {
     const std::string where = "obstacles[" + std::to_string(i) + "]";
     unique(d_.obstacles[i].name, where);
     checkShape(d_.obstacles[i].shape, where);
+    checkPose(d_.obstacles[i].pose, where + ".pose");
   }
   for (std::size_t i = 0; i < d_.objects.size(); ++i) {
     const std::string where = "objects[" + std::to_string(i) + "]";
     unique(d_.objects[i].name, where);
     checkShape(d_.objects[i].shape, where);
-    if (!(std::isfinite(d_.objects[i].mass) && d_.objects[i].mass > 0.0))
-      throw InputError(where + ".mass: must be a positive finite number");
+    requireInRange(d_.objects[i].mass, limits::kMinMass, limits::kMaxMass, where + ".mass", " kg");
   }
   if (d_.start.size() != d_.objects.size())
     throw InputError("start: needs one pose per object");
   if (d_.goal.size() != d_.objects.size()) throw InputError("goal: needs one pose per object");
+  checkArrangement(d_.start, d_.objects, "start");
+  checkArrangement(d_.goal, d_.objects, "goal");
+
+  const RobotSpec& r = d_.robot;
+  checkPose(r.base, "robot.base");
+  checkPose(r.tcp_offset, "robot.tcp_offset");
+  for (std::size_t j = 0; j < r.start.size(); ++j)
+    requireInRange(r.start[j], -limits::kMaxJointValue, limits::kMaxJointValue,
+            "robot.start[" + std::to_string(j) + "]", "");
+  if (r.gripper) {
+    if (r.gripper->max_opening != 0.0)  // 0: from the finger joints' limits
+      requireInRange(r.gripper->max_opening, limits::kMinSize, limits::kMaxGripper,
+                     "robot.gripper.max_opening", " m");
+    requireInRange(r.gripper->finger_depth, limits::kMinSize, limits::kMaxGripper,
+            "robot.gripper.finger_depth", " m");
+  }
+
   const PhysicsParams& p = d_.physics;
-  const auto positive = [](double v, const char* key) {
-    if (!(std::isfinite(v) && v > 0.0))
-      throw InputError(std::string("physics.") + key + ": must be a positive finite number");
-  };
-  positive(p.time_step, "time_step");
-  positive(p.settle_time, "settle_time");
-  positive(p.displacement_tolerance, "displacement_tolerance");
-  if (!(std::isfinite(p.friction) && p.friction >= 0.0))
-    throw InputError("physics.friction: must be a non-negative finite number");
-  for (int i = 0; i < 3; ++i)
+  requireInRange(p.time_step, limits::kMinTimeStep, limits::kMaxTimeStep, "physics.time_step", " s");
+  requireInRange(p.settle_time, p.time_step, limits::kMaxSettleTime, "physics.settle_time",
+          " s (from the time step)");
+  requireInRange(p.displacement_tolerance, limits::kMinDisplacementTolerance,
+          limits::kMaxDisplacementTolerance, "physics.displacement_tolerance", " m");
+  requireInRange(p.friction, 0.0, limits::kMaxFriction, "physics.friction", "");
+  for (int i = 0; i < 3; ++i) {
+    requireInRange(d_.workspace.min[i], -limits::kMaxCoordinate, limits::kMaxCoordinate,
+            "workspace.min", " m");
+    requireInRange(d_.workspace.max[i], -limits::kMaxCoordinate, limits::kMaxCoordinate,
+            "workspace.max", " m");
     if (!(d_.workspace.min[i] <= d_.workspace.max[i]))
       throw InputError("workspace: min must not exceed max");
+  }
 }
 
 int Problem::objectIndex(const std::string& name) const {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sast/core/limits.h"
 #include "sast/core/pose.h"
 
 namespace sast {
@@ -104,8 +105,8 @@ class Problem {
     Arrangement goal;   ///< indexed like objects
   };
 
-  /// Validates `data` (unique names, one start and goal pose per object, positive sizes) and
-  /// throws InputError on the first violation.
+  /// Validates `data` (unique names, one start and goal pose per object, every number within
+  /// its limits::) and throws InputError on the first violation, naming its key path.
   explicit Problem(Data data);
 
   const std::string& name() const { return d_.name; }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sast/core/error.h"
+#include "sast/core/limits.h"
 #include "sast/io/file_io.h"
 #include "sast/robot/robot.h"
 
@@ -118,8 +119,14 @@ class FrameWriter {
                const Pose* grasp = nullptr) {
     for (const JointVector& q : path) {
       const JointVector from = last_;
-      const int pieces = static_cast<int>(std::ceil((q - from).cwiseAbs().maxCoeff() / max_step));
-      for (int i = 1; i <= pieces; ++i) {
+      const double ratio = (q - from).cwiseAbs().maxCoeff() / max_step;
+      const long pieces = ratio > 0 ? stepsUp(ratio) : 0;
+      if (static_cast<double>(size()) + static_cast<double>(pieces) >
+          static_cast<double>(HtmlViewParams::kMaxFrames))
+        throw InputError("plan: the replay would have more than " +
+                         std::to_string(HtmlViewParams::kMaxFrames) +
+                         " frames at max_joint_step " + formatNumber(max_step) + " rad");
+      for (long i = 1; i <= pieces; ++i) {
         add(arrangement, step, phase, from + (q - from) * (double(i) / pieces), grasp);
       }
     }
@@ -223,7 +230,8 @@ std::string htmlEscape(const std::string& s) {
 }  // namespace
 
 std::string sceneJson(const Problem& problem, const Plan* plan, const HtmlViewParams& params) {
-  if (!(params.max_joint_step > 0)) throw InputError("max_joint_step: must be positive");
+  requireInRange(params.max_joint_step, HtmlViewParams::kMinMaxJointStep,
+                 HtmlViewParams::kMaxMaxJointStep, "--max-joint-step", " rad");
   json scene = {{"format", "sast-view/1"}, {"problem", problem.name()}};
   json& obstacles = scene["obstacles"] = json::array();
   for (const Obstacle& o : problem.obstacles()) {

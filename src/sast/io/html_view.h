@@ -3,6 +3,7 @@
 // that shows a problem and animates a plan, offline from disk.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "sast/core/problem.h"
@@ -15,6 +16,12 @@ struct HtmlViewParams {
   /// rad: each TRANSIT/TRANSFER segment between two waypoints is split (linearly in joint space,
   /// the motion the plan stands for) so that no joint moves more than this from frame to frame.
   double max_joint_step = 0.05;
+
+  static constexpr double kMinMaxJointStep = 1e-3;  ///< rad, valid range of max_joint_step
+  static constexpr double kMaxMaxJointStep = 1.0;   ///< rad
+  /// The most frames a replay may have (about 1.5 kB each for the Panda); a plan that needs more
+  /// at max_joint_step is an InputError that says so.
+  static constexpr std::size_t kMaxFrames = 100000;
 };
 
 /// The viewer's scene data as JSON, format "sast-view/1":

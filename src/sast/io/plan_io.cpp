@@ -2,11 +2,13 @@
 #include "sast/io/plan_io.h"
 
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "sast/core/error.h"
+#include "sast/core/limits.h"
 #include "sast/io/file_io.h"
 
 namespace sast {
@@ -15,6 +17,9 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kFormat = "sast-plan/1";
+
+/// How deep objects and arrays may nest in a plan file: the format needs 5 levels.
+constexpr int kMaxDepth = 32;
 
 // ---- writing ----
 
@@ -73,7 +78,7 @@ class Reader {
 
   /// The path of member `key` (which need not exist).
   std::string keyPath(const std::string& key) const {
-    return path_.empty() ? key : path_ + "." + key;
+    return path_.empty() ? printable(key) : path_ + "." + printable(key);
   }
   Reader child(const std::string& key) const { return Reader(node_.at(key), keyPath(key)); }
   /// The elements of an array.
@@ -92,6 +97,13 @@ class Reader {
   std::uint64_t count() const {
     if (!node_.is_number_unsigned()) fail("expected a non-negative integer");
     return node_.get<std::uint64_t>();
+  }
+  /// A count that fits an int.
+  int smallCount() const {
+    const std::uint64_t n = count();
+    if (n > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+      fail("must be at most " + std::to_string(std::numeric_limits<int>::max()));
+    return static_cast<int>(n);
   }
   bool boolean() const {
     if (!node_.is_boolean()) fail("expected true or false");
@@ -118,16 +130,20 @@ class Reader {
 Pose readPose(const Reader& r) {
   r.requireKeys({"xyz", "quat"});
   const std::vector<double> t = r.child("xyz").numbers(3);
+  for (const double v : t)
+    if (const std::string e = rangeError(v, -limits::kMaxCoordinate, limits::kMaxCoordinate, " m");
+        !e.empty())
+      r.child("xyz").fail(e);
   const std::vector<double> q = r.child("quat").numbers(4);
   const Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);
-  if (quat.norm() < 1e-6) r.child("quat").fail("quaternion norm is below 1e-6");
+  if (const std::string e = quaternionError(quat); !e.empty()) r.child("quat").fail(e);
   return poseFromXyzQuat({t[0], t[1], t[2]}, quat);
 }
 
 /// Index of the object called `name` in `problem`; fails at `r` when there is none.
 int objectIndex(const Reader& r, const Problem& problem, const std::string& name) {
   const int i = problem.objectIndex(name);
-  if (i < 0) r.fail("no object named '" + name + "' in the problem");
+  if (i < 0) r.fail("no object named '" + printable(name) + "' in the problem");
   return i;
 }
 
@@ -147,6 +163,10 @@ JointPath readPath(const Reader& r, std::size_t dof) {
   JointPath path;
   for (const Reader& w : r.elements()) {
     const std::vector<double> q = w.numbers(dof);
+    for (const double v : q)
+      if (const std::string e = rangeError(v, -limits::kMaxJointValue, limits::kMaxJointValue);
+          !e.empty())
+        w.fail(e);
     path.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), q.size()));
   }
   return path;
@@ -158,9 +178,11 @@ PlanStats readStats(const Reader& r) {
   PlanStats s;
   s.solve_time = r.child("solve_time").number();
   s.simplify_time = r.child("simplify_time").number();
-  s.raw_length = static_cast<int>(r.child("raw_length").count());
-  s.length = static_cast<int>(r.child("length").count());
-  s.nodes = static_cast<int>(r.child("nodes").count());
+  for (const char* key : {"solve_time", "simplify_time"})
+    if (!(r.child(key).number() >= 0)) r.child(key).fail("must not be negative");
+  s.raw_length = r.child("raw_length").smallCount();
+  s.length = r.child("length").smallCount();
+  s.nodes = r.child("nodes").smallCount();
   s.stability_checks = r.child("stability_checks").count();
   s.motion_plans = r.child("motion_plans").count();
   return s;
@@ -171,7 +193,8 @@ Plan readPlan(const Reader& r, const Problem& problem) {
       {"format", "problem", "solved", "seed", "joint_names", "stats", "arrangements", "steps"});
   const std::string format = r.child("format").string();
   if (format != kFormat)
-    r.child("format").fail("unsupported format '" + format + "' (expected " + kFormat + ")");
+    r.child("format").fail("unsupported format '" + printable(format) + "' (expected " + kFormat +
+                           ")");
   Plan plan;
   plan.problem = r.child("problem").string();
   plan.solved = r.child("solved").boolean();
@@ -254,33 +277,42 @@ void savePlan(const Plan& plan, const Problem& problem, const std::string& path)
 Plan parsePlan(const std::string& json, const std::string& file, const Problem& problem) {
   Json doc;
   // nlohmann keeps the last of a key given twice; a typo'd duplicate must not pass silently.
+  // Deep nesting is bounded too: nothing in the format nests deeper than kMaxDepth, and a
+  // document that does could exhaust the stack of the code that walks it.
   std::vector<std::set<std::string>> keys;  // of each object being parsed
-  const auto unique_keys = [&](int, Json::parse_event_t event, Json& parsed) {
+  const auto unique_keys = [&](int depth, Json::parse_event_t event, Json& parsed) {
+    if ((event == Json::parse_event_t::object_start ||
+         event == Json::parse_event_t::array_start) &&
+        depth >= kMaxDepth)
+      throw InputError(printable(file) + ": (top level): malformed JSON: nested deeper than " +
+                       std::to_string(kMaxDepth) + " levels");
     if (event == Json::parse_event_t::object_start) keys.emplace_back();
     if (event == Json::parse_event_t::object_end) keys.pop_back();
     if (event == Json::parse_event_t::key && !keys.back().insert(parsed.get<std::string>()).second)
-      throw InputError(file + ": (top level): malformed JSON: key '" + parsed.get<std::string>() +
-                       "' given twice in one object");
+      throw InputError(printable(file) + ": (top level): malformed JSON: key '" +
+                       printable(parsed.get<std::string>()) + "' given twice in one object");
     return true;
   };
   try {
     doc = Json::parse(json, unique_keys);
   } catch (const Json::exception& e) {  // syntax errors, numbers out of range
-    throw InputError(file + ": (top level): malformed JSON: " + std::string(e.what()));
+    throw InputError(printable(file) + ": (top level): malformed JSON: " + printable(e.what(), 200));
   }
   try {
     return readPlan(Reader(doc, ""), problem);
   } catch (const InputError& e) {
-    throw InputError(file + ": " + e.what());
+    throw InputError(printable(file) + ": " + e.what());
   }
 }
 
 Plan loadPlan(const std::string& path, const Problem& problem) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parsePlan(ss.str(), path, problem);
+  const std::string text = readInputFile(path);
+  try {
+    return parsePlan(text, path, problem);
+  } catch (const std::bad_alloc&) {
+    throw InputError(printable(path) + ": out of memory loading the plan (" +
+                     std::to_string(text.size()) + " bytes)");
+  }
 }
 
 }  // namespace sast

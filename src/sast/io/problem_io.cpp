@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sast/core/error.h"
+#include "sast/core/limits.h"
 #include "sast/io/file_io.h"
 
 namespace sast {
@@ -51,7 +52,7 @@ class Reader {
   bool has(const std::string& key) const { return node_.IsMap() && node_[key]; }
 
   Reader child(const std::string& key) const {
-    return Reader(node_[key], path_.empty() ? key : path_ + "." + key);
+    return Reader(node_[key], path_.empty() ? printable(key) : path_ + "." + printable(key));
   }
   Reader required(const std::string& key) const {
     requireMap();
@@ -67,9 +68,9 @@ class Reader {
     try {
       v = node_.as<double>();
     } catch (const YAML::Exception&) {
-      fail("expected a number, got '" + node_.Scalar() + "'");
+      fail("expected a number, got '" + printable(node_.Scalar()) + "'");
     }
-    if (!std::isfinite(v)) fail("must be a finite number, got '" + node_.Scalar() + "'");
+    if (!std::isfinite(v)) fail("must be a finite number, got '" + printable(node_.Scalar()) + "'");
     return v;
   }
   std::string string() const {
@@ -110,10 +111,18 @@ Pose readPose(const Reader& r) {
     if (q.size() != 4)
       qr.fail("expected 4 numbers [qx, qy, qz, qw], got " + std::to_string(q.size()));
     const Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);
-    if (quat.norm() < 1e-6) qr.fail("quaternion norm is below 1e-6");
+    const std::string error = quaternionError(quat);
+    if (!error.empty()) qr.fail(error);
     return poseFromXyzQuat(xyz, quat);
   }
-  if (r.has("rpy")) return poseFromXyzRpy(xyz, r.child("rpy").vec3());
+  if (r.has("rpy")) {
+    const Reader rr = r.child("rpy");
+    const Eigen::Vector3d rpy = rr.vec3();
+    if (!(rpy.cwiseAbs().maxCoeff() <= limits::kMaxAngle))
+      rr.fail("angles must lie within [" + formatNumber(-limits::kMaxAngle) + ", " +
+              formatNumber(limits::kMaxAngle) + "] rad");
+    return poseFromXyzRpy(xyz, rpy);
+  }
   return poseFromXyzRpy(xyz, Eigen::Vector3d::Zero());
 }
 
@@ -138,7 +147,7 @@ Shape readShape(const Reader& r) {
     forbid("size");
     return Shape::cylinder(r.required("radius").number(), r.required("length").number());
   }
-  t.fail("unknown shape '" + type + "' (expected box, sphere or cylinder)");
+  t.fail("unknown shape '" + printable(type) + "' (expected box, sphere or cylinder)");
 }
 
 RobotSpec readRobot(const Reader& r, const fs::path& base_dir) {
@@ -149,7 +158,7 @@ RobotSpec readRobot(const Reader& r, const fs::path& base_dir) {
   if (r.has("model")) {
     spec.model = r.child("model").string();
     if (spec.model != "panda")
-      r.child("model").fail("unknown built-in model '" + spec.model + "' (known: panda)");
+      r.child("model").fail("unknown built-in model '" + printable(spec.model) + "' (known: panda)");
     for (const char* key :
          {"arm_joints", "tcp_link", "tcp_offset", "gripper", "fingers", "srdf", "packages"})
       if (r.has(key)) r.child(key).fail("only for urdf robots");
@@ -161,6 +170,10 @@ RobotSpec readRobot(const Reader& r, const fs::path& base_dir) {
     };
     spec.urdf = absolute(urdf);
     spec.problem_dir = base_dir.empty() ? fs::current_path().string() : base_dir.string();
+    // A directory, FIFO or device would block or never end in the URDF parser (issue 15).
+    std::error_code ec;
+    if (fs::exists(spec.urdf, ec) && !fs::is_regular_file(spec.urdf, ec))
+      r.child("urdf").fail("'" + printable(spec.urdf) + "' is not a regular file");
     spec.arm_joints = r.required("arm_joints").strings();
     if (spec.arm_joints.empty()) r.child("arm_joints").fail("must not be empty");
     spec.tcp_link = r.required("tcp_link").string();
@@ -175,7 +188,6 @@ RobotSpec readRobot(const Reader& r, const fs::path& base_dir) {
         if (!(gs.max_opening > 0)) g.child("max_opening").fail("must be positive");
       }
       if (g.has("finger_depth")) gs.finger_depth = g.child("finger_depth").number();
-      if (!(gs.finger_depth > 0)) g.child("finger_depth").fail("must be positive");
       spec.gripper = gs;
     }
     if (r.has("fingers")) spec.fingers = r.child("fingers").strings();
@@ -334,24 +346,25 @@ Problem parseProblem(const std::string& yaml, const std::string& file) {
       root = YAML::Load(yaml);
     } catch (const YAML::Exception& ex) {
       throw InputError("line " + std::to_string(ex.mark.line + 1) +
-                       ": YAML syntax error: " + ex.msg);
+                       ": YAML syntax error: " + printable(ex.msg, 200));
     }
     if (!root.IsMap()) throw InputError("(top level): expected a mapping of problem keys");
     return parseDocument(root, fs::absolute(fs::path(file)).parent_path());
   } catch (const InputError& ex) {
-    throw InputError(file + ": " + ex.what());
+    throw InputError(printable(file) + ": " + ex.what());
   } catch (const YAML::Exception& ex) {
-    throw InputError(file + ": " + ex.msg);
+    throw InputError(printable(file) + ": " + printable(ex.msg, 200));
   }
 }
 
 Problem loadProblem(const std::string& path) {
-  if (fs::is_directory(path)) throw InputError(path + ": is a directory, not a problem file");
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseProblem(ss.str(), path);
+  const std::string text = readInputFile(path);
+  try {
+    return parseProblem(text, path);
+  } catch (const std::bad_alloc&) {
+    throw InputError(printable(path) + ": out of memory loading the problem (" +
+                     std::to_string(text.size()) + " bytes)");
+  }
 }
 
 std::string problemToYaml(const Problem& p) {

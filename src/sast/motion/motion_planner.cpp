@@ -25,6 +25,7 @@
 #include <mutex>
 
 #include "sast/core/error.h"
+#include "sast/core/limits.h"
 #include "sast/core/stopwatch.h"
 
 namespace sast {
@@ -79,7 +80,7 @@ JointVector toJoints(const ob::State* s, std::size_t dof) {
 
 // Number of equal steps from a to b so that no joint moves more than `step` in one.
 int stepsBetween(const JointVector& a, const JointVector& b, double step) {
-  return std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / step)));
+  return static_cast<int>(stepsUp((b - a).cwiseAbs().maxCoeff() / step));
 }
 
 std::nullopt_t fail(MotionFailure* why, MotionStatus status, std::string reason) {
@@ -279,8 +280,7 @@ struct MotionPlanner::Impl {
   std::optional<JointPath> straight(const JointVector& q0, const Eigen::Vector3d& offset,
                                     const char* what, MotionFailure* why) {
     const Pose origin = robot.tcpPose(q0);
-    const int n =
-        std::max(1, static_cast<int>(std::ceil(offset.norm() / params.straight_step - 1e-9)));
+    const int n = static_cast<int>(stepsUp(offset.norm() / params.straight_step - 1e-9));
     JointPath path{q0};
     for (int i = 1; i <= n; ++i) {
       Pose target = origin;

@@ -27,6 +27,8 @@
 #include <unordered_map>
 
 #include "sast/core/error.h"
+#include "sast/core/contacts.h"
+#include "sast/core/limits.h"
 #include "sast/core/quiet.h"
 #include "sast/core/stopwatch.h"
 
@@ -294,6 +296,8 @@ Simulator::Simulator(const Problem& problem, SimulatorOptions options)
         std::make_shared<dart::constraint::DantzigBoxedLcpSolver>(),
         std::make_shared<dart::constraint::PgsBoxedLcpSolver>());
   w.world->setConstraintSolver(std::move(solver));
+  w.world->getConstraintSolver()->getCollisionOption().maxNumContacts =
+      contactBound(problem_.objects().size());
 
   // All obstacles are shapes of one fixed body: they never collide among themselves.
   w.obstacles = dd::Skeleton::create("obstacles");
@@ -356,7 +360,7 @@ bool Simulator::collisionFree(const Arrangement& a, CollisionReport* report) {
   checkSize(a, problem_);
   World& w = *world_;
   w.place(a);
-  const dc::CollisionOption option(true, 1000u);
+  const dc::CollisionOption option(true, contactBound(problem_.objects().size()));
   // Each collide() call starts its result afresh.
   dc::CollisionResult among, with_obstacles;
   w.object_group->collide(option, &among);
@@ -455,8 +459,8 @@ bool Simulator::runStability(const Arrangement& a, const std::vector<bool>& simu
   w.place(a, simulated);
   const PhysicsParams& ph = problem_.physics();
   const double dt = ph.time_step;
-  const long steps = std::lround(ph.settle_time / dt);
-  const long window = std::max(1L, std::lround(options_.rest_window / dt));
+  const long steps = stepsRounded(ph.settle_time / dt);
+  const long window = std::max(1L, stepsRounded(options_.rest_window / dt));
   const double rest_speed = restSpeed();
   std::vector<double> moved(a.size(), 0.0);
   std::vector<long> resting(a.size(), 0);  // consecutive steps below rest_speed
@@ -489,8 +493,8 @@ std::optional<Arrangement> Simulator::settle(const Arrangement& a, double max_ti
   World& w = *world_;
   w.place(a);
   const double dt = problem_.physics().time_step;
-  const long interval = std::max(1L, std::lround(options_.rest_interval / dt));
-  const long steps = std::lround(max_time / dt);
+  const long interval = std::max(1L, stepsRounded(options_.rest_interval / dt));
+  const long steps = stepsRounded(max_time / dt);
   const Workspace& ws = problem_.workspace();
   Arrangement last = a;
   for (long k = 1; k <= steps; ++k) {

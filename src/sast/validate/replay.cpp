@@ -17,6 +17,8 @@
 #include <limits>
 #include <set>
 
+#include "sast/core/contacts.h"
+#include "sast/core/limits.h"
 #include "sast/sim/simulator.h"
 #include "sast/validate/scene.h"
 
@@ -70,6 +72,8 @@ class Replay {
     world_->getConstraintSolver()->setCollisionDetector(
         makeCollisionDetector(CollisionBackend::Auto));
     world_->getConstraintSolver()->getCollisionOption().collisionFilter = filter_;
+    world_->getConstraintSolver()->getCollisionOption().maxNumContacts =
+        contactBound(problem.objects().size() + robot.skeleton()->getNumBodyNodes());
 
     for (const Obstacle& o : problem.obstacles()) {
       auto skel = dd::Skeleton::create("obstacle " + o.name);
@@ -132,8 +136,8 @@ class Replay {
       release(plan_.arrangements[k + 1][s.object]);
     }
     // The world after the last step must be at rest where the plan says.
-    const int settle_steps = static_cast<int>(std::ceil(problem_.physics().settle_time / dt_));
-    for (int i = 0; i < settle_steps; ++i)
+    const long settle_steps = stepsUp(problem_.physics().settle_time / dt_);
+    for (long i = 0; i < settle_steps; ++i)
       if (auto r = advance(q_, static_cast<int>(plan_.steps.size()) - 1, Phase::None, -1))
         return *r;
     return {};
@@ -146,8 +150,8 @@ class Replay {
       if (interrupt_ && *interrupt_) return interruptedResult();
       const JointVector q0 = q_;
       const double longest = (path[i] - q0).cwiseAbs().maxCoeff();
-      const int n = std::max(1, static_cast<int>(std::ceil(longest / (p_.execution_speed * dt_))));
-      for (int s = 1; s <= n; ++s)
+      const long n = stepsUp(longest / (p_.execution_speed * dt_));
+      for (long s = 1; s <= n; ++s)
         if (auto r = advance(q0 + (path[i] - q0) * (static_cast<double>(s) / n), step, phase,
                              static_cast<int>(i) - 1))
           return r;

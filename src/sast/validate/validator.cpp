@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "sast/core/error.h"
+#include "sast/core/limits.h"
 #include "sast/robot/robot.h"
 #include "sast/sim/simulator.h"
 #include "sast/validate/replay.h"
@@ -274,9 +275,8 @@ class Validator {
     for (std::size_t i = 1; i < path.size(); ++i) {
       const JointVector& q0 = path[i - 1];
       const JointVector& q1 = path[i];
-      const int n =
-          std::max(1, static_cast<int>(std::ceil((q1 - q0).cwiseAbs().maxCoeff() / p_.resolution)));
-      for (int s = 1; s <= n; ++s) {
+      const long n = stepsUp((q1 - q0).cwiseAbs().maxCoeff() / p_.resolution);
+      for (long s = 1; s <= n; ++s) {
         const double t = static_cast<double>(s) / n;
         const std::string where =
             s == n ? ""
@@ -350,8 +350,25 @@ ValidationResult interruptedResult() {
   return failure(Check::Interrupted, "stopped by the caller before the checks ended");
 }
 
+void checkValidateParams(const ValidateParams& p) {
+  using P = ValidateParams;
+  const auto check = [](double v, P::Range r, const char* key, const char* unit) {
+    requireInRange(v, r.lo, r.hi, key, unit);
+  };
+  check(p.pose_tolerance, P::kPoseTolerance, "pose_tolerance", "");
+  check(p.tcp_tolerance, P::kTcpTolerance, "tcp_tolerance", "");
+  check(p.joint_tolerance, P::kJointTolerance, "joint_tolerance", " rad");
+  check(p.max_joint_step, P::kMaxJointStep, "max_joint_step", " rad");
+  check(p.resolution, P::kResolution, "resolution", " rad");
+  check(p.contact_tolerance, P::kContactTolerance, "contact_tolerance", " m");
+  check(p.held_tolerance, P::kHeldTolerance, "held_tolerance", " m");
+  check(p.execution_speed, P::kExecutionSpeed, "execution_speed", " rad/s");
+  check(p.execution_tolerance, P::kExecutionTolerance, "execution_tolerance", " m");
+}
+
 ValidationResult validatePlan(const Problem& problem, const Plan& plan,
                               const ValidateParams& params, const std::atomic<bool>* interrupt) {
+  checkValidateParams(params);
   return Validator(problem, plan, params, interrupt).run();
 }
 

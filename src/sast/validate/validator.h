@@ -37,6 +37,23 @@ struct ValidateParams {
   /// m: the largest displacement (of any corner of its bounding box) allowed, during the
   /// replay, of an object that is not held.
   double execution_tolerance = 0.01;
+
+  /// The valid range of each value above (docs/formats.md), enforced by validatePlan() and by
+  /// the `sast validate` flags: each check stays meaningful and its loops bounded (at most
+  /// max_joint_step / resolution collision checks per segment, and at most
+  /// max_joint_step / (execution_speed * time_step) simulator steps per waypoint).
+  struct Range {
+    double lo, hi;
+  };
+  static constexpr Range kPoseTolerance{1e-9, 1.0};
+  static constexpr Range kTcpTolerance{1e-9, 1.0};
+  static constexpr Range kJointTolerance{0.0, 1.0};
+  static constexpr Range kMaxJointStep{1e-3, 3.2};
+  static constexpr Range kResolution{1e-4, 0.1};
+  static constexpr Range kContactTolerance{0.0, 0.1};
+  static constexpr Range kHeldTolerance{0.0, 0.1};
+  static constexpr Range kExecutionSpeed{0.1, 100.0};
+  static constexpr Range kExecutionTolerance{1e-6, 1.0};
 };
 
 /// The check that found a plan invalid.
@@ -76,6 +93,9 @@ struct ValidationResult {
   double amount = 0;          ///< how far off: displacement, distance or angle, joint value
   std::string message;        ///< one line naming all of the above, e.g. what collided
 };
+
+/// Throws InputError naming the first value of `params` outside its ValidateParams range.
+void checkValidateParams(const ValidateParams& params);
 
 /// Checks `plan` for `problem`, independently of the planner's own checks: every arrangement
 /// collision-free and stable, the first the start and the last the goal; each step moves exactly
