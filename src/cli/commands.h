@@ -10,10 +10,10 @@ namespace sast::cli {
 /// Exit statuses shared by all subcommands (docs/formats.md).
 enum Status : int {
   kOk = 0,
-  kInvalid = 1,    ///< a valid file that describes an invalid problem or plan
-  kMalformed = 2,  ///< unreadable or malformed input, bad arguments
-  kNoPlan = 3,     ///< no plan within the time limit
-  kInternal = 4,   ///< an internal error (a bug): not the user's input
+  kInvalid = 1,        ///< a valid file that describes an invalid problem or plan
+  kMalformed = 2,      ///< unreadable or malformed input, bad arguments
+  kNoPlan = 3,         ///< no plan within the time limit
+  kInternal = 4,       ///< an internal error (a bug): not the user's input
   kInterrupted = 130,  ///< `bench` stopped by Ctrl-C (SIGINT), after writing the runs done
 };
 
@@ -30,8 +30,8 @@ CLI::Validator inRange(double lo, double hi, const std::string& unit = "");
 
 /// Valid ranges of the options of `sast plan` and `sast bench` (docs/formats.md).
 inline constexpr double kMinTimeout = 1e-3, kMaxTimeout = 1e6;  ///< s, --timeout
-inline constexpr int kMaxThreads = 64;                         ///< --threads, from 1
-inline constexpr int kMaxTrials = 100000;                      ///< --trials, from 1
+inline constexpr int kMaxThreads = 64;                          ///< --threads, from 1
+inline constexpr int kMaxTrials = 100000;                       ///< --trials, from 1
 
 /// Help of --uniform-orientations, a flag of `sast plan` and `sast bench`.
 inline constexpr const char* kUniformOrientationsHelp =

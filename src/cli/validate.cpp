@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "sast/io/problem_io.h"
 #include "sast/io/plan_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/validate/validator.h"
 
 namespace sast::cli {

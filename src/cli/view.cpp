@@ -5,9 +5,9 @@
 
 #include "cli/commands.h"
 #include "sast/io/file_io.h"
-#include "sast/io/problem_io.h"
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
+#include "sast/io/problem_io.h"
 
 namespace sast::cli {
 

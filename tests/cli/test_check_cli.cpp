@@ -147,8 +147,9 @@ TEST_F(CheckCli, ValuesThePhysicsCannotHonour) {
                   "outside the valid range [0.001, 1000] kg");
   expectMalformed(edited(kStack, "size: [0.05, 0.05, 0.05]", "size: [0.05, 1e20, 0.05]"),
                   "objects[0].size", "outside the valid range");
-  expectMalformed(edited(kStack, "name: cube-stack\n", "name: cube-stack\nphysics: {settle_time: 1e16}\n"),
-                  "physics.settle_time", "outside the valid range");
+  expectMalformed(
+      edited(kStack, "name: cube-stack\n", "name: cube-stack\nphysics: {settle_time: 1e16}\n"),
+      "physics.settle_time", "outside the valid range");
 }
 
 TEST_F(CheckCli, OnlyRegularFilesAreRead) {
@@ -166,8 +167,11 @@ TEST_F(CheckCli, LongFileNamesAreShortened) {
   fs::create_directories(dir_ / name / name);
   const CliResult r = check(dir_ / name / name / "p.yaml");
   EXPECT_EQ(r.status, 2);
-  EXPECT_LT(r.err.size(), 120u) << r.err;
-  EXPECT_NE(r.err.find("xxx...xxx"), std::string::npos) << r.err;
+  // The path (over 400 characters) is shortened to 80 around "...", whatever the temporary
+  // directory's name.
+  const std::string rest = ": cannot open file: No such file or directory\n";
+  EXPECT_LE(r.err.size(), std::string("error: ").size() + 80 + rest.size()) << r.err;
+  EXPECT_NE(r.err.find("...xxx"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("p.yaml: cannot open file"), std::string::npos) << r.err;
 }
 

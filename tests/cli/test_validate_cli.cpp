@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "support/hand_plan.h"
-#include "sast/io/problem_io.h"
 #include "sast/io/plan_io.h"
+#include "sast/io/problem_io.h"
+#include "support/hand_plan.h"
 
 namespace sast {
 namespace {
@@ -99,13 +99,28 @@ TEST_F(ValidateCli, MalformedInputIsStatus2WithTheFileAndKey) {
   EXPECT_EQ(validate(kProblem + " " + good + " --resolution -1"), 2);
   // 1e-12 overflowed the interpolation count (only segment ends were checked); 1e-10 never ended.
   EXPECT_EQ(validate(kProblem + " " + good + " --resolution 1e-12"), 2);
-  EXPECT_NE(err_.find("--resolution: 1e-12 is outside the valid range [0.0001, 0.1] rad"),
+  EXPECT_NE(err_.find("--resolution: 1e-12 is outside the valid range [0.0001, 10] rad"),
             std::string::npos)
       << err_;
   EXPECT_EQ(validate(kProblem + " " + good + " --execution-speed 1e-300"), 2);
   EXPECT_EQ(validate(kProblem + " " + good + " --pose-tolerance inf"), 2);
   EXPECT_EQ(validate(kProblem + " " + good + " --max-joint-step nan"), 2);
   EXPECT_EQ(validate(kProblem), 2);
+}
+
+// A plan nested 10^6 deep under a key crashed `sast validate` (stack overflow in the parser).
+TEST_F(ValidateCli, DeeplyNestedPlanIsStatus2) {
+  const std::string deep = std::string(1000000, '[') + std::string(1000000, ']');
+  std::string text = planToJson(plan(), problem());
+  text.insert(text.find('{') + 1, "\"x\": " + deep + ", ");
+  const std::string path = write("deep.json", text);
+  EXPECT_EQ(validate(kProblem + " " + path), 2) << err_;
+  const std::string what = ": (top level): malformed JSON: nested deeper than 32 levels\n";
+  EXPECT_EQ(err_.rfind("error: ", 0), 0u) << err_;
+  ASSERT_GE(err_.size(), what.size());
+  EXPECT_EQ(err_.substr(err_.size() - what.size()), what) << err_;
+  EXPECT_EQ(err_.find('\n'), err_.size() - 1) << "one line";
+  EXPECT_EQ(out_, "");
 }
 
 }  // namespace

@@ -17,8 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const sast::Plan plan = sast::parsePlan(text, "fuzz.json", problem);
-    const sast::Plan again =
-        sast::parsePlan(sast::planToJson(plan, problem), "fuzz.json", problem);
+    const sast::Plan again = sast::parsePlan(sast::planToJson(plan, problem), "fuzz.json", problem);
     if (again.steps.size() != plan.steps.size() ||
         again.arrangements.size() != plan.arrangements.size())
       std::abort();

@@ -74,8 +74,9 @@ TEST_F(FileIo, ReadsRegularFilesOnly) {
             std::string::npos);
   EXPECT_EQ(error([] { readInputFile("/dev/zero"); }),
             "/dev/zero: is not a regular file (a FIFO, socket or device)");
-  EXPECT_NE(error([&] { readInputFile((dir_ / "missing").string()); })
-                .find("missing: cannot open file: No such file or directory"),
+  EXPECT_NE(error([&] {
+              readInputFile((dir_ / "missing").string());
+            }).find("missing: cannot open file: No such file or directory"),
             std::string::npos);
 }
 
@@ -97,8 +98,7 @@ TEST_F(FileIo, ConcurrentWritersDoNotCollide) {
   std::vector<std::string> errors(8);
   for (int w = 0; w < 8; ++w)
     writers.emplace_back([&, w] {
-      for (int round = 0; round < 50; ++round)
-        try {
+      for (int round = 0; round < 50; ++round) try {
           writeFileAtomically(file.string(), std::string(10000, static_cast<char>('a' + w)));
         } catch (const InputError& e) {
           errors[w] = e.what();
@@ -133,8 +133,9 @@ TEST_F(FileIo, FollowsSymbolicLinksAndWritesDevicesDirectly) {
 TEST_F(FileIo, ChecksOutputPathsBeforeTheWork) {
   EXPECT_EQ(error([&] { checkOutputPath((dir_ / "ok.json").string(), "-o"); }), "");
   EXPECT_EQ(error([] { checkOutputPath("/dev/null", "-o"); }), "");
-  EXPECT_NE(error([&] { checkOutputPath((dir_ / "missing" / "x.html").string(), "--html"); })
-                .find("x.html: --html: directory "),
+  EXPECT_NE(error([&] {
+              checkOutputPath((dir_ / "missing" / "x.html").string(), "--html");
+            }).find("x.html: --html: directory "),
             std::string::npos);
   EXPECT_EQ(error([&] { checkOutputPath(dir_.string(), "--log"); }),
             dir_.string() + ": --log: is a directory");
@@ -142,16 +143,18 @@ TEST_F(FileIo, ChecksOutputPathsBeforeTheWork) {
     const fs::path ro = dir_ / "ro";
     fs::create_directory(ro);
     fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
-    EXPECT_NE(error([&] { checkOutputPath((ro / "s.md").string(), "--summary"); })
-                  .find("cannot write in directory"),
+    EXPECT_NE(error([&] {
+                checkOutputPath((ro / "s.md").string(), "--summary");
+              }).find("cannot write in directory"),
               std::string::npos);
   }
   EXPECT_EQ(files(), std::vector<std::string>{}) << "checking writes nothing";
 }
 
 TEST_F(FileIo, WriteFailuresLeaveNoTemporaryFile) {
-  EXPECT_NE(error([&] { writeFileAtomically((dir_ / "no" / "x").string(), "t"); })
-                .find("cannot write file"),
+  EXPECT_NE(error([&] {
+              writeFileAtomically((dir_ / "no" / "x").string(), "t");
+            }).find("cannot write file"),
             std::string::npos);
   EXPECT_NE(error([&] { writeFileAtomically(dir_.string(), "t"); }).find("is a directory"),
             std::string::npos);

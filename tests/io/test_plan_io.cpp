@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "sast/core/error.h"
-#include "sast/io/problem_io.h"
 #include "sast/io/plan_io.h"
+#include "sast/io/problem_io.h"
 
 namespace sast {
 namespace {
@@ -213,11 +213,17 @@ TEST(PlanIo, RejectsArrangementCountMismatch) {
 TEST(PlanIo, RejectsValuesOutsideTheirRanges) {
   // A quaternion whose norm overflows used to be read as the identity (a plan 120 degrees off
   // its start then validated).
-  expectError(edited([](Json& d) { d["arrangements"][0]["c0"]["quat"] = {0, 1e200, 0, 1e200}; }),
+  expectError(edited([](Json& d) {
+                d["arrangements"][0]["c0"]["quat"] = {0, 1e200, 0, 1e200};
+              }),
               "arrangements[0].c0.quat", "quaternion norm inf is outside the valid range");
-  expectError(edited([](Json& d) { d["steps"][0]["grasp"]["quat"] = {0, 0, 0, 1e-9}; }),
+  expectError(edited([](Json& d) {
+                d["steps"][0]["grasp"]["quat"] = {0, 0, 0, 1e-9};
+              }),
               "steps[0].grasp.quat", "cannot be normalised");
-  expectError(edited([](Json& d) { d["arrangements"][1]["can"]["xyz"] = {0.5, 0, 1e300}; }),
+  expectError(edited([](Json& d) {
+                d["arrangements"][1]["can"]["xyz"] = {0.5, 0, 1e300};
+              }),
               "arrangements[1].can.xyz", "1e+300 is outside the valid range [-100, 100] m");
   expectError(edited([](Json& d) { d["steps"][1]["transfer"][0][3] = -1e9; }),
               "steps[1].transfer[0]", "outside the valid range [-100, 100]");

@@ -206,7 +206,8 @@ TEST(ProblemIo, ValuesOutsideTheirRanges) {
   range("settle_time: 1.0", "settle_time: 1e16", "physics.settle_time");
   range("settle_time: 1.0", "settle_time: 1e6", "physics.settle_time");
   range("settle_time: 1.0", "settle_time: 0.0001", "physics.settle_time");  // < time_step
-  range("displacement_tolerance: 0.005", "displacement_tolerance: 5", "physics.displacement_tolerance");
+  range("displacement_tolerance: 0.005", "displacement_tolerance: 5",
+        "physics.displacement_tolerance");
   range("friction: 0.8", "friction: 1e9", "physics.friction");
   range("friction: 0.8", "friction: -0.1", "physics.friction");
   range("xyz: [0.5, 0.0, 0.025]", "xyz: [0.5, 0.0, 1e300]", "start.c0.xyz");

@@ -48,7 +48,8 @@ std::string printable(const std::string& text, std::size_t max) {
   // Too long: the first and last characters, about half of `max` each, around "...".
   const std::size_t keep = max > 3 ? max - 3 : 0, head = (keep + 1) / 2, tail = keep - head;
   std::string end;
-  for (std::size_t j = text.size(); j > 0 && end.size() < tail; --j) end = escaped(text[j - 1]) + end;
+  for (std::size_t j = text.size(); j > 0 && end.size() < tail; --j)
+    end = escaped(text[j - 1]) + end;
   return out.substr(0, head) + "..." + end.substr(end.size() > tail ? end.size() - tail : 0);
 }
 

@@ -27,8 +27,8 @@ inline constexpr double kMaxSettleTime = 10.0;   ///< s (and at least one time s
 inline constexpr double kMinDisplacementTolerance = 1e-6;  ///< m
 inline constexpr double kMaxDisplacementTolerance = 1.0;   ///< m
 inline constexpr double kMaxFriction = 10.0;               ///< Coulomb coefficient, from 0
-inline constexpr double kMaxJointValue = 100.0;  ///< rad or m, |q| of robot.start
-inline constexpr double kMaxGripper = 1.0;       ///< m, gripper max_opening and finger_depth
+inline constexpr double kMaxJointValue = 100.0;            ///< rad or m, |q| of robot.start
+inline constexpr double kMaxGripper = 1.0;  ///< m, gripper max_opening and finger_depth
 inline constexpr std::size_t kMaxObjects = 1000;
 inline constexpr std::size_t kMaxObstacles = 1000;
 /// The most steps (simulator steps, interpolated states) one loop may count: far more than any

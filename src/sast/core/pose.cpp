@@ -29,7 +29,8 @@ Pose poseFromXyzQuat(const Eigen::Vector3d& xyz, const Eigen::Quaterniond& q) {
 std::string poseDefect(const Pose& p) {
   const Eigen::Vector3d t = p.translation();
   for (int i = 0; i < 3; ++i)
-    if (const std::string e = rangeError(t[i], -limits::kMaxCoordinate, limits::kMaxCoordinate, " m");
+    if (const std::string e =
+            rangeError(t[i], -limits::kMaxCoordinate, limits::kMaxCoordinate, " m");
         !e.empty())
       return ".xyz: " + e;
   const Eigen::Matrix3d r = p.linear();

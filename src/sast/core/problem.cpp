@@ -89,8 +89,8 @@ void checkArrangement(const Arrangement& a, const std::vector<Object>& objects,
 
 Problem::Problem(Data data) : d_(std::move(data)) {
   if (d_.objects.size() > limits::kMaxObjects)
-    throw InputError("objects: " + std::to_string(d_.objects.size()) +
-                     " objects, at most " + std::to_string(limits::kMaxObjects) + " are supported");
+    throw InputError("objects: " + std::to_string(d_.objects.size()) + " objects, at most " +
+                     std::to_string(limits::kMaxObjects) + " are supported");
   if (d_.obstacles.size() > limits::kMaxObstacles)
     throw InputError("obstacles: " + std::to_string(d_.obstacles.size()) + " obstacles, at most " +
                      std::to_string(limits::kMaxObstacles) + " are supported");
@@ -112,8 +112,7 @@ Problem::Problem(Data data) : d_(std::move(data)) {
     checkShape(d_.objects[i].shape, where);
     requireInRange(d_.objects[i].mass, limits::kMinMass, limits::kMaxMass, where + ".mass", " kg");
   }
-  if (d_.start.size() != d_.objects.size())
-    throw InputError("start: needs one pose per object");
+  if (d_.start.size() != d_.objects.size()) throw InputError("start: needs one pose per object");
   if (d_.goal.size() != d_.objects.size()) throw InputError("goal: needs one pose per object");
   checkArrangement(d_.start, d_.objects, "start");
   checkArrangement(d_.goal, d_.objects, "goal");
@@ -123,27 +122,28 @@ Problem::Problem(Data data) : d_(std::move(data)) {
   checkPose(r.tcp_offset, "robot.tcp_offset");
   for (std::size_t j = 0; j < r.start.size(); ++j)
     requireInRange(r.start[j], -limits::kMaxJointValue, limits::kMaxJointValue,
-            "robot.start[" + std::to_string(j) + "]", "");
+                   "robot.start[" + std::to_string(j) + "]", "");
   if (r.gripper) {
     if (r.gripper->max_opening != 0.0)  // 0: from the finger joints' limits
       requireInRange(r.gripper->max_opening, limits::kMinSize, limits::kMaxGripper,
                      "robot.gripper.max_opening", " m");
     requireInRange(r.gripper->finger_depth, limits::kMinSize, limits::kMaxGripper,
-            "robot.gripper.finger_depth", " m");
+                   "robot.gripper.finger_depth", " m");
   }
 
   const PhysicsParams& p = d_.physics;
-  requireInRange(p.time_step, limits::kMinTimeStep, limits::kMaxTimeStep, "physics.time_step", " s");
+  requireInRange(p.time_step, limits::kMinTimeStep, limits::kMaxTimeStep, "physics.time_step",
+                 " s");
   requireInRange(p.settle_time, p.time_step, limits::kMaxSettleTime, "physics.settle_time",
-          " s (from the time step)");
+                 " s (from the time step)");
   requireInRange(p.displacement_tolerance, limits::kMinDisplacementTolerance,
-          limits::kMaxDisplacementTolerance, "physics.displacement_tolerance", " m");
+                 limits::kMaxDisplacementTolerance, "physics.displacement_tolerance", " m");
   requireInRange(p.friction, 0.0, limits::kMaxFriction, "physics.friction", "");
   for (int i = 0; i < 3; ++i) {
     requireInRange(d_.workspace.min[i], -limits::kMaxCoordinate, limits::kMaxCoordinate,
-            "workspace.min", " m");
+                   "workspace.min", " m");
     requireInRange(d_.workspace.max[i], -limits::kMaxCoordinate, limits::kMaxCoordinate,
-            "workspace.max", " m");
+                   "workspace.max", " m");
     if (!(d_.workspace.min[i] <= d_.workspace.max[i]))
       throw InputError("workspace: min must not exceed max");
   }

@@ -124,8 +124,8 @@ class FrameWriter {
       if (static_cast<double>(size()) + static_cast<double>(pieces) >
           static_cast<double>(HtmlViewParams::kMaxFrames))
         throw InputError("plan: the replay would have more than " +
-                         std::to_string(HtmlViewParams::kMaxFrames) +
-                         " frames at max_joint_step " + formatNumber(max_step) + " rad");
+                         std::to_string(HtmlViewParams::kMaxFrames) + " frames at max_joint_step " +
+                         formatNumber(max_step) + " rad");
       for (long i = 1; i <= pieces; ++i) {
         add(arrangement, step, phase, from + (q - from) * (double(i) / pieces), grasp);
       }

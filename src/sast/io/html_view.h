@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <string>
 
-#include "sast/core/problem.h"
 #include "sast/core/plan.h"
+#include "sast/core/problem.h"
 
 namespace sast {
 

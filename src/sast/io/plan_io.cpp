@@ -281,8 +281,7 @@ Plan parsePlan(const std::string& json, const std::string& file, const Problem& 
   // document that does could exhaust the stack of the code that walks it.
   std::vector<std::set<std::string>> keys;  // of each object being parsed
   const auto unique_keys = [&](int depth, Json::parse_event_t event, Json& parsed) {
-    if ((event == Json::parse_event_t::object_start ||
-         event == Json::parse_event_t::array_start) &&
+    if ((event == Json::parse_event_t::object_start || event == Json::parse_event_t::array_start) &&
         depth >= kMaxDepth)
       throw InputError(printable(file) + ": (top level): malformed JSON: nested deeper than " +
                        std::to_string(kMaxDepth) + " levels");
@@ -296,7 +295,8 @@ Plan parsePlan(const std::string& json, const std::string& file, const Problem& 
   try {
     doc = Json::parse(json, unique_keys);
   } catch (const Json::exception& e) {  // syntax errors, numbers out of range
-    throw InputError(printable(file) + ": (top level): malformed JSON: " + printable(e.what(), 200));
+    throw InputError(printable(file) +
+                     ": (top level): malformed JSON: " + printable(e.what(), 200));
   }
   try {
     return readPlan(Reader(doc, ""), problem);

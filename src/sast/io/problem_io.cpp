@@ -158,7 +158,8 @@ RobotSpec readRobot(const Reader& r, const fs::path& base_dir) {
   if (r.has("model")) {
     spec.model = r.child("model").string();
     if (spec.model != "panda")
-      r.child("model").fail("unknown built-in model '" + printable(spec.model) + "' (known: panda)");
+      r.child("model").fail("unknown built-in model '" + printable(spec.model) +
+                            "' (known: panda)");
     for (const char* key :
          {"arm_joints", "tcp_link", "tcp_offset", "gripper", "fingers", "srdf", "packages"})
       if (r.has(key)) r.child(key).fail("only for urdf robots");

@@ -26,8 +26,8 @@
 #include <mutex>
 #include <unordered_map>
 
-#include "sast/core/error.h"
 #include "sast/core/contacts.h"
+#include "sast/core/error.h"
 #include "sast/core/limits.h"
 #include "sast/core/quiet.h"
 #include "sast/core/stopwatch.h"

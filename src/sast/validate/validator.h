@@ -48,8 +48,8 @@ struct ValidateParams {
   static constexpr Range kPoseTolerance{1e-9, 1.0};
   static constexpr Range kTcpTolerance{1e-9, 1.0};
   static constexpr Range kJointTolerance{0.0, 1.0};
-  static constexpr Range kMaxJointStep{1e-3, 3.2};
-  static constexpr Range kResolution{1e-4, 0.1};
+  static constexpr Range kMaxJointStep{1e-3, 10.0};
+  static constexpr Range kResolution{1e-4, 10.0};  ///< above a segment's move: its ends only
   static constexpr Range kContactTolerance{0.0, 0.1};
   static constexpr Range kHeldTolerance{0.0, 0.1};
   static constexpr Range kExecutionSpeed{0.1, 100.0};
