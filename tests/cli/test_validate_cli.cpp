@@ -94,6 +94,11 @@ TEST_F(ValidateCli, MalformedInputIsStatus2WithTheFileAndKey) {
 
   EXPECT_EQ(validate(kProblem + " " + (dir_ / "missing.json").string()), 2);
   EXPECT_NE(err_.find("missing.json: cannot open file"), std::string::npos) << err_;
+  // A directory read as "malformed JSON ... unexpected end of input" (issue 15).
+  EXPECT_EQ(validate(kProblem + " " + dir_.string()), 2);
+  EXPECT_EQ(err_, "error: " + dir_.string() + ": is a directory, not a file\n");
+  EXPECT_EQ(validate(kProblem + " /dev/zero"), 2);  // never ends: not read
+  EXPECT_EQ(err_, "error: /dev/zero: is not a regular file (a FIFO, socket or device)\n");
 
   const std::string good = write("plan.json", planToJson(plan(), problem()));
   EXPECT_EQ(validate(kProblem + " " + good + " --resolution -1"), 2);
