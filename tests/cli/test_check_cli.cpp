@@ -152,6 +152,21 @@ TEST_F(CheckCli, ValuesThePhysicsCannotHonour) {
       "physics.settle_time", "outside the valid range");
 }
 
+// Inside the ranges: an answer, never an abort (docs/formats.md). The smallest and largest
+// masses, sizes, time steps, settle times and quaternion norms in one problem each.
+TEST_F(CheckCli, TheExtremesOfTheRangesGetAnAnswer) {
+  // A 1000 kg cube resting on a 1 g cube, 1 mm objects, time step 1e-4 s: all at rest.
+  CliResult r = check(fs::path(SAST_TEST_DATA) / "range_extremes_small.yaml");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "start: valid\ngoal: valid\n");
+  // 100 m objects of 1000 kg and 1 g, 10 s settled at 0.01 s steps, friction 10: a verdict.
+  r = check(fs::path(SAST_TEST_DATA) / "range_extremes_large.yaml");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.out.rfind("start: invalid: pillar collides with ball", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\ngoal: invalid: "), std::string::npos) << r.out;
+  EXPECT_EQ(r.err, "");
+}
+
 TEST_F(CheckCli, OnlyRegularFilesAreRead) {
   expectMalformed(dir_, dir_.string(), "is a directory");
   const fs::path fifo = dir_ / "fifo.yaml";
