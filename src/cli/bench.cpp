@@ -23,6 +23,7 @@ struct BenchOptions {
   bool no_motion_checks = false;
   bool uniform_orientations = false;
   bool no_simplify = false;
+  bool exact_checks = false;
   std::string log;      ///< empty: none
   std::string summary;  ///< empty: stdout
 };
@@ -31,6 +32,7 @@ int runBench(BenchOptions opts) {
   opts.params.motion_checks = !opts.no_motion_checks;
   if (opts.uniform_orientations) opts.params.orientation = SampleOrientation::Uniform;
   opts.params.simplify = !opts.no_simplify;
+  if (opts.exact_checks) opts.params.collision_model = CollisionModel::Exact;
   // Before hours of benchmarking, not after: the files it could not write.
   if (!opts.log.empty()) checkOutputPath(opts.log, "--log");
   if (!opts.summary.empty()) checkOutputPath(opts.summary, "--summary");
@@ -104,6 +106,7 @@ void addBench(CLI::App& app, int& status) {
   cmd->add_flag("--ablation", opts->params.ablation,
                 "also the ablation on the same problems, for Table III");
   cmd->add_flag("--no-simplify", opts->no_simplify, "do not simplify solved plans (no Table II)");
+  cmd->add_flag("--exact-checks", opts->exact_checks, kExactChecksHelp);
   cmd->add_option("--log", opts->log,
                   "OMPL benchmark log to write (for ompl_benchmark_statistics / Planner Arena)");
   cmd->add_option("--summary", opts->summary, "Markdown summary to write (default: stdout)");

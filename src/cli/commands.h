@@ -38,6 +38,11 @@ inline constexpr const char* kUniformOrientationsHelp =
     "SampleArrangement as in the paper: object orientations uniform over SO(3) (default: each "
     "object upright as in its start or goal, turned about the vertical; docs/planner.md)";
 
+/// Help of --exact-checks (plan and bench).
+inline constexpr const char* kExactChecksHelp =
+    "check the arm's states with its exact collision shapes through FCL (default: the "
+    "conservative capsule model, ~20x faster; docs/motion.md)";
+
 /// `sast generate FAMILY [--seed N] [-o FILE]`: writes a problem of the paper's Fig. 4.
 void addGenerate(CLI::App& app, int& status);
 /// `sast view PROBLEM [PLAN] -o FILE.html`: the HTML replay.

@@ -31,6 +31,7 @@ struct PlanOptions {
   bool no_simplify = false;
   bool no_motion_checks = false;
   bool uniform_orientations = false;
+  bool exact_checks = false;
 };
 
 int runPlan(const PlanOptions& opts) {
@@ -47,6 +48,7 @@ int runPlan(const PlanOptions& opts) {
   if (opts.uniform_orientations) params.sampler.orientation = SampleOrientation::Uniform;
   params.seed = opts.seed ? *opts.seed : std::random_device{}();
   params.motion_checks = !opts.no_motion_checks;
+  if (opts.exact_checks) params.motion.collision_model = CollisionModel::Exact;
 
   Sast planner(problem, params);
   SastResult result;
@@ -135,6 +137,7 @@ void addPlan(CLI::App& app, int& status) {
                 "keep the plan as the search found it (default: remove redundant moves, the "
                 "paper's solution simplification)");
   cmd->add_flag("--uniform-orientations", opts->uniform_orientations, kUniformOrientationsHelp);
+  cmd->add_flag("--exact-checks", opts->exact_checks, kExactChecksHelp);
   cmd->add_flag("--no-motion-checks", opts->no_motion_checks,
                 "the paper's ablation: search without planning TRANSIT/TRANSFER, plan the "
                 "motions of the found plan afterwards and report whether they are feasible");

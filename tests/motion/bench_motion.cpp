@@ -3,6 +3,8 @@
 //   build/tests/motion/bench_motion --benchmark_repetitions=10
 #include <benchmark/benchmark.h>
 
+#include "sast/problems/generators.h"
+#include "sast/robot/capsules.h"
 #include "scenes.h"
 
 namespace sast {
@@ -34,11 +36,18 @@ void timeQueries(benchmark::State& state, MotionPlanner& planner, Query query) {
   state.counters["waypoints"] = static_cast<double>(waypoints) / n;
 }
 
+MotionParams withModel(CollisionModel model) {
+  MotionParams params;
+  params.collision_model = model;
+  return params;
+}
+
 // From the hand pose `from_tcp` (nullopt: the ready configuration) to `to_tcp`, timing transit()
 // alone.
-void transit(benchmark::State& state, const std::optional<Pose>& from_tcp, const Pose& to_tcp) {
+void transit(benchmark::State& state, CollisionModel model, const std::optional<Pose>& from_tcp,
+             const Pose& to_tcp) {
   const Problem problem = test::cubeProblem(sixCubes());
-  MotionPlanner planner(problem);
+  MotionPlanner planner(problem, withModel(model));
   std::mt19937_64 rng(1);
   planner.scene().setArrangement(problem.start());
   planner.scene().setHeld(-1);
@@ -52,22 +61,22 @@ void transit(benchmark::State& state, const std::optional<Pose>& from_tcp, const
 }
 
 // The ready configuration to just above the free cube at (0.45, -0.2): the straight segment.
-void BM_TransitStraight(benchmark::State& state) {
-  transit(state, std::nullopt, topDown(0.45, -0.2, 0.1));
+void BM_TransitStraight(benchmark::State& state, CollisionModel model) {
+  transit(state, model, std::nullopt, topDown(0.45, -0.2, 0.1));
 }
 
 // Low over the table on one side of the 3-stack to low on the other: RRTConnect and
 // shortcutting.
-void BM_TransitAroundStack(benchmark::State& state) {
-  transit(state, topDown(0.5, -0.1, 0.06, M_PI / 2), topDown(0.5, 0.1, 0.06, M_PI / 2));
+void BM_TransitAroundStack(benchmark::State& state, CollisionModel model) {
+  transit(state, model, topDown(0.5, -0.1, 0.06, M_PI / 2), topDown(0.5, 0.1, 0.06, M_PI / 2));
 }
 
 // A real pick and place of the free cube at (0.45, -0.2) to (0.65, -0.15) on the table: the
 // grasp configurations from sampleGraspConfs (fixed seed), then TRANSIT from the ready
 // configuration to the pick (`transfer` false) or TRANSFER from the pick to the place.
-void pickAndPlace(benchmark::State& state, bool transfer) {
+void pickAndPlace(benchmark::State& state, CollisionModel model, bool transfer) {
   const Problem problem = test::cubeProblem(sixCubes());
-  MotionPlanner planner(problem);
+  MotionPlanner planner(problem, withModel(model));
   std::mt19937_64 rng(3);
   const auto confs = planner.sampleGraspConfs(problem.start(), 3, cubeAt(0.65, -0.15), rng);
   if (!confs) {
@@ -81,20 +90,78 @@ void pickAndPlace(benchmark::State& state, bool transfer) {
   });
 }
 
-void BM_TransitToPick(benchmark::State& state) { pickAndPlace(state, false); }
-void BM_TransferToPlace(benchmark::State& state) { pickAndPlace(state, true); }
-
-// Building a planner: the robot, the collision scene and its calibration, OMPL's setup.
-void BM_Construct(benchmark::State& state) {
-  const Problem problem = test::cubeProblem(sixCubes());
-  for (auto _ : state) benchmark::DoNotOptimize(MotionPlanner(problem).motionPlans());
+void BM_TransitToPick(benchmark::State& state, CollisionModel model) {
+  pickAndPlace(state, model, false);
+}
+void BM_TransferToPlace(benchmark::State& state, CollisionModel model) {
+  pickAndPlace(state, model, true);
 }
 
-BENCHMARK(BM_Construct)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TransitStraight)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TransitAroundStack)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TransitToPick)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TransferToPlace)->Unit(benchmark::kMillisecond);
+// One state check (CollisionScene::valid) on a family's scene, cycling through 1024
+// configurations: half uniform in the joint limits, half at IK solutions of the objects' grasps
+// (the hand among the objects, where most checks of a query are), every other one holding
+// the object. Counter: share of the configurations in collision.
+void BM_Check(benchmark::State& state, CollisionModel model, const std::string& family) {
+  const Problem problem = generate(family, 1);
+  MotionPlanner planner(problem, withModel(model));
+  Robot& robot = planner.robot();
+  CollisionScene& scene = planner.scene();
+  scene.setArrangement(problem.start());
+  std::mt19937_64 rng(1);
+  struct Query {
+    JointVector q;
+    int held;
+    Pose grasp;
+  };
+  std::vector<Query> queries;
+  while (queries.size() < 512) {
+    queries.push_back({randomConfiguration(robot, rng), -1, Pose::Identity()});
+  }
+  std::uniform_int_distribution<std::size_t> pick(0, problem.objects().size() - 1);
+  while (queries.size() < 1024) {
+    const std::size_t o = pick(rng);
+    const std::vector<Pose> grasps = robot.grasps(problem.objects()[o].shape);
+    const Pose& g = grasps[std::uniform_int_distribution<std::size_t>(0, grasps.size() - 1)(rng)];
+    for (const JointVector& q : robot.inverseKinematics(problem.start()[o] * g, rng, 2))
+      queries.push_back({q, queries.size() % 2 ? static_cast<int>(o) : -1, g});
+  }
+  std::size_t k = 0, collisions = 0;
+  for (auto _ : state) {
+    const Query& query = queries[k++ % queries.size()];
+    scene.setHeld(query.held, query.grasp);
+    collisions += !scene.valid(query.q);
+  }
+  state.counters["colliding"] =
+      static_cast<double>(collisions) / static_cast<double>(state.iterations());
+}
+
+// Building a planner: the robot, the collision scene and its calibration, OMPL's setup.
+void BM_Construct(benchmark::State& state, CollisionModel model) {
+  const Problem problem = test::cubeProblem(sixCubes());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(MotionPlanner(problem, withModel(model)).motionPlans());
+}
+
+// Each benchmark with both collision models, the exact shapes (FCL) and the capsules.
+#define SAST_BOTH(bench, ...)                                                 \
+  BENCHMARK_CAPTURE(bench, exact, CollisionModel::Exact, ##__VA_ARGS__)       \
+      ->Unit(benchmark::kMillisecond);                                        \
+  BENCHMARK_CAPTURE(bench, capsules, CollisionModel::Capsules, ##__VA_ARGS__) \
+      ->Unit(benchmark::kMillisecond)
+
+SAST_BOTH(BM_Construct);
+SAST_BOTH(BM_TransitStraight);
+SAST_BOTH(BM_TransitAroundStack);
+SAST_BOTH(BM_TransitToPick);
+SAST_BOTH(BM_TransferToPlace);
+BENCHMARK_CAPTURE(BM_Check, exact_reverse, CollisionModel::Exact, std::string("reverse"))
+    ->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_Check, capsules_reverse, CollisionModel::Capsules, std::string("reverse"))
+    ->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_Check, exact_rotate, CollisionModel::Exact, std::string("rotate"))
+    ->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(BM_Check, capsules_rotate, CollisionModel::Capsules, std::string("rotate"))
+    ->Unit(benchmark::kNanosecond);
 
 }  // namespace
 }  // namespace sast

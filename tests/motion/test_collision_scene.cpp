@@ -6,6 +6,7 @@
 #include <dart/dynamics/Skeleton.hpp>
 
 #include "sast/core/error.h"
+#include "sast/robot/capsules.h"
 #include "scenes.h"
 
 namespace sast {
@@ -165,10 +166,7 @@ TEST(CollisionScene, SelfCollisionIsCheckedButNotBetweenAdjacentLinks) {
   const Robot& robot = planner.robot();
   int free = 0, self = 0;
   for (int k = 0; k < 300; ++k) {
-    JointVector q(robot.dof());
-    for (std::size_t i = 0; i < robot.dof(); ++i)
-      q[i] = std::uniform_real_distribution<double>(robot.lowerLimits()[i],
-                                                    robot.upperLimits()[i])(rng);
+    const JointVector q = randomConfiguration(robot, rng);
     std::string why;
     if (scene.valid(q, &why)) {
       ++free;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "arm6.h"
 #include "ik_round_trip.h"
 #include "sast/core/error.h"
 #include "sast/robot/robot.h"
@@ -15,16 +16,6 @@ namespace sast {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-RobotSpec arm6() {
-  RobotSpec spec;
-  spec.urdf = std::string(SAST_TEST_DATA) + "/arm6.urdf";
-  spec.arm_joints = {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
-  spec.tcp_link = "tool0";
-  spec.tcp_offset = poseFromXyzRpy({0, 0, 0.05}, {0, 0, 0});
-  spec.gripper = GripperSpec{0.06, 0.03};
-  return spec;
-}
 
 // The message of the InputError that building a robot from `spec` throws ("" if none).
 std::string loadError(const RobotSpec& spec) {

@@ -115,7 +115,8 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
       {"threads INTEGER", std::to_string(params_.threads)},
       {"simplify BOOLEAN", boolean(params_.simplify)},
       {"uniform orientations BOOLEAN", boolean(params_.orientation == SampleOrientation::Uniform)},
-      {"first seed INTEGER", std::to_string(params_.seed)}};
+      {"first seed INTEGER", std::to_string(params_.seed)},
+      {"exact checks BOOLEAN", boolean(params_.collision_model == CollisionModel::Exact)}};
 
   std::vector<bool> variants;  // motion checks
   if (params_.motion_checks) variants.push_back(true);
@@ -136,7 +137,8 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
           {"transfer_timeout", fmt::format("{}", defaults.motion.transfer_timeout)},
           {"threads", std::to_string(params_.threads)},
           {"simplify", boolean(params_.simplify)},
-          {"uniform_orientations", boolean(params_.orientation == SampleOrientation::Uniform)}};
+          {"uniform_orientations", boolean(params_.orientation == SampleOrientation::Uniform)},
+          {"exact_checks", boolean(params_.collision_model == CollisionModel::Exact)}};
       e.planners.push_back(std::move(p));
     }
   }
@@ -172,6 +174,7 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
         params.sampler.orientation = params_.orientation;
         params.seed = seed;
         params.motion_checks = checks;
+        params.motion.collision_model = params_.collision_model;
         Sast sast(problem, params);
         SastResult result = sast.solve(interrupt, [&](const SastProgress& s) {
           status.elapsed = s.elapsed;

@@ -12,6 +12,7 @@
 
 #include "sast/core/problem.h"
 #include "sast/bench/bench_log.h"
+#include "sast/motion/motion_planner.h"
 #include "sast/planner/sampler.h"
 
 namespace sast {
@@ -29,6 +30,9 @@ struct BenchParams {
   bool simplify = true;  ///< false (--no-simplify): leave solved plans as found
   /// --uniform-orientations: SampleOrientation::Uniform (the paper's) instead of the default
   SampleOrientation orientation = SamplerParams{}.orientation;
+  /// --exact-checks: CollisionModel::Exact (the robot's own shapes through FCL) instead of the
+  /// capsule model in the motion planner's state checks
+  CollisionModel collision_model = MotionParams{}.collision_model;
 };
 
 /// Where a benchmark is.

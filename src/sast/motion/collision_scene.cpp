@@ -24,6 +24,8 @@
 
 #include "sast/core/error.h"
 #include "sast/core/quiet.h"
+#include "sast/motion/capsule_scene.h"
+#include "sast/robot/capsules.h"
 
 namespace sast {
 namespace {
@@ -152,10 +154,7 @@ struct CollisionScene::Impl {
     calibrating = true;
     std::mt19937_64 rng(1);
     for (int k = 0; k < kCalibrationSamples; ++k) {
-      JointVector q(robot.dof());
-      for (std::size_t i = 0; i < robot.dof(); ++i)
-        q[i] = std::uniform_real_distribution<double>(robot.lowerLimits()[i],
-                                                      robot.upperLimits()[i])(rng);
+      const JointVector q = randomConfiguration(robot, rng);
       robot.setPositions(q);
       seen.assign(candidate.size(), false);
       dart::collision::CollisionResult result;
@@ -287,24 +286,32 @@ struct CollisionScene::Impl {
   bool allowance = true;  // the held object's copy is checked raised by `raise`, else in place
   double raise = 0;       // m, world +z: the held object's resting-contact allowance
   Pose held_offset = Pose::Identity();  // the held copy in the TCP body's frame
-  std::size_t checks = 0;
 };
 
-CollisionScene::CollisionScene(const Problem& problem, Robot& robot, double held_tolerance)
-    : impl_(std::make_unique<Impl>(problem, robot, held_tolerance)) {}
+CollisionScene::CollisionScene(const Problem& problem, Robot& robot, double held_tolerance,
+                               CollisionModel model) {
+  if (model == CollisionModel::Exact)
+    impl_ = std::make_unique<Impl>(problem, robot, held_tolerance);
+  else
+    capsules_ = std::make_unique<CapsuleScene>(problem, robot, held_tolerance);
+  objects_ = problem.objects().size();
+}
 
 CollisionScene::~CollisionScene() = default;
 
 void CollisionScene::setArrangement(const Arrangement& a) {
-  if (a.size() != impl_->objects.size())
+  if (capsules_) return capsules_->setArrangement(a);
+  if (a.size() != objects_)
     throw InputError("arrangement: has " + std::to_string(a.size()) + " poses for " +
-                     std::to_string(impl_->objects.size()) + " objects");
+                     std::to_string(objects_) + " objects");
   for (std::size_t i = 0; i < a.size(); ++i) impl_->objects[i]->setRelativeTransform(a[i]);
 }
 
 void CollisionScene::setHeld(int o, const Pose& grasp) {
-  if (o < -1 || o >= static_cast<int>(impl_->objects.size()))
+  if (o < -1 || o >= static_cast<int>(objects_))
     throw InputError("held object: index " + std::to_string(o) + " out of range");
+  held_ = o;
+  if (capsules_) return capsules_->setHeld(o, grasp);
   impl_->held = o;
   // The fingers: open (at the maximum) with an empty hand, closed to the object's width while
   // holding it.
@@ -313,12 +320,16 @@ void CollisionScene::setHeld(int o, const Pose& grasp) {
   impl_->held_offset = impl_->robot.tcpOffset() * grasp.inverse();
 }
 
-void CollisionScene::setHeldAllowance(bool on) { impl_->allowance = on; }
+void CollisionScene::setHeldAllowance(bool on) {
+  if (capsules_) return capsules_->setHeldAllowance(on);
+  impl_->allowance = on;
+}
 
-int CollisionScene::held() const { return impl_->held; }
+int CollisionScene::held() const { return held_; }
 
 bool CollisionScene::valid(const JointVector& q, std::string* why) {
-  ++impl_->checks;
+  ++checks_;
+  if (capsules_) return capsules_->valid(q, why);
   impl_->robot.setPositions(q);
   if (impl_->held >= 0) {
     // The allowance lifts the held copy along world +z: into the support below it may sink
@@ -340,6 +351,6 @@ bool CollisionScene::valid(const JointVector& q, std::string* why) {
   return false;
 }
 
-std::size_t CollisionScene::checks() const { return impl_->checks; }
+std::size_t CollisionScene::checks() const { return checks_; }
 
 }  // namespace sast

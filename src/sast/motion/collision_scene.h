@@ -6,11 +6,22 @@
 
 #include "sast/core/pose.h"
 #include "sast/core/problem.h"
+#include "sast/motion/capsule_scene.h"
 #include "sast/robot/robot.h"
 
 namespace sast {
 
-/// The robot in the world, for motion planning (docs/motion.md): one DART collision group (FCL
+/// The geometry that answers CollisionScene::valid().
+enum class CollisionModel {
+  /// CapsuleScene: capsules that contain the robot's shapes, exact primitive tests (fast).
+  Capsules,
+  /// The robot's own collision shapes through DART's FCL binding (exact, ~20x slower).
+  Exact,
+};
+
+/// The robot in the world, for motion planning (docs/motion.md). With CollisionModel::Capsules
+/// (the default) every query goes to a CapsuleScene (its class comment says which pairs it
+/// checks); with CollisionModel::Exact, to one DART collision group (FCL
 /// primitive shapes) holding the robot's links, the obstacles, the objects and, per object, a
 /// copy that can be attached rigidly to the TCP body. Object poses and the held object are set
 /// per query; a state check only moves the arm. One instance per thread.
@@ -28,7 +39,8 @@ namespace sast {
 class CollisionScene {
  public:
   /// Binds to `robot`'s skeleton, which must outlive the scene and keep its body nodes.
-  CollisionScene(const Problem& problem, Robot& robot, double held_tolerance = 0.002);
+  CollisionScene(const Problem& problem, Robot& robot, double held_tolerance = 0.002,
+                 CollisionModel model = CollisionModel::Capsules);
   ~CollisionScene();
   CollisionScene(const CollisionScene&) = delete;
   CollisionScene& operator=(const CollisionScene&) = delete;
@@ -45,15 +57,19 @@ class CollisionScene {
   /// The held object, or -1.
   int held() const;
 
-  /// Sets the arm to q and checks every pair above; on a collision, `why` (if given) names the
-  /// first colliding pair ("panda_link4 vs c2").
+  /// Checks every pair at arm configuration q (Exact: sets the robot's skeleton to q); on a
+  /// collision, `why` (if given) names the first colliding pair ("panda_link4 vs c2").
   bool valid(const JointVector& q, std::string* why = nullptr);
   /// Number of valid() calls so far.
   std::size_t checks() const;
 
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<Impl> impl_;              // Exact
+  std::unique_ptr<CapsuleScene> capsules_;  // Capsules
+  std::size_t objects_ = 0;
+  int held_ = -1;
+  std::size_t checks_ = 0;
 };
 
 }  // namespace sast

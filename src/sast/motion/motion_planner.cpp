@@ -16,10 +16,6 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <dart/dynamics/BodyNode.hpp>
-#include <dart/dynamics/DegreeOfFreedom.hpp>
-#include <dart/dynamics/Joint.hpp>
-#include <dart/dynamics/Skeleton.hpp>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -27,6 +23,7 @@
 #include "sast/core/error.h"
 #include "sast/core/limits.h"
 #include "sast/core/stopwatch.h"
+#include "sast/robot/capsules.h"
 
 namespace sast {
 namespace {
@@ -181,7 +178,11 @@ struct MotionPlanner::Impl {
   };
 
   Impl(const Problem& p, MotionParams mp, std::uint64_t seed)
-      : problem(p), params(mp), robot(p.robot()), scene(problem, robot, params.held_tolerance) {
+      : problem(p),
+        params(mp),
+        robot(p.robot()),
+        scene(problem, robot, params.held_tolerance, params.collision_model),
+        kinematics(robot) {
     silenceOmpl();
     const auto dof = static_cast<unsigned>(robot.dof());
     auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
@@ -198,8 +199,6 @@ struct MotionPlanner::Impl {
     si->setup();
     rrt = std::make_shared<og::RRTConnect>(si);
     reseed(seed);
-    for (const std::string& name : robot.jointNames())
-      dofs.push_back(robot.skeleton()->getJoint(name)->getDof(0)->getIndexInSkeleton());
     for (const Object& o : problem.objects()) grasps.push_back(robot.grasps(o.shape));
   }
 
@@ -212,7 +211,7 @@ struct MotionPlanner::Impl {
 
   // True when the TCP at q is at one of the grasps of an object of `a`.
   bool atGrasp(const Arrangement& a, const JointVector& q) {
-    const Pose tcp = robot.tcpPose(q);
+    const Pose tcp = tcpPose(q);
     for (std::size_t i = 0; i < a.size(); ++i) {
       const Pose grasp = a[i].inverse() * tcp;
       for (const Pose& g : grasps[i])
@@ -221,10 +220,11 @@ struct MotionPlanner::Impl {
     return false;
   }
 
-  // The TCP's 6D error (angular; linear, world frame) from its pose at the skeleton's current
-  // configuration to `target`.
-  Eigen::Matrix<double, 6, 1> tcpError(const Pose& target) {
-    const Pose tcp = robot.tcpBody()->getWorldTransform() * robot.tcpOffset();
+  // The TCP's world pose at q (the robot's forward kinematics without a skeleton update).
+  Pose tcpPose(const JointVector& q) const { return kinematics.tcpPose(q, robot.tcpOffset()); }
+
+  // The TCP's 6D error (angular; linear, world frame) from `tcp` to `target`.
+  static Eigen::Matrix<double, 6, 1> tcpError(const Pose& tcp, const Pose& target) {
     Eigen::Matrix<double, 6, 1> e;
     const Eigen::AngleAxisd turn(target.linear() * tcp.linear().transpose());
     e.head<3>() = turn.axis() * turn.angle();
@@ -237,19 +237,16 @@ struct MotionPlanner::Impl {
   // middle of its joint ranges (the TCP keeps its pose to first order), away from the limits a
   // straight segment would run into; the later iterations converge onto the target.
   std::optional<JointVector> localIk(const JointVector& seed, const Pose& target) {
-    const auto n = static_cast<Eigen::Index>(dofs.size());
+    const auto n = static_cast<Eigen::Index>(robot.dof());
     const JointVector middle = (robot.lowerLimits() + robot.upperLimits()) / 2;
     const JointVector half = (robot.upperLimits() - robot.lowerLimits()) / 2;
     JointVector q = seed;
     for (int iteration = 0; iteration < kLocalIkIterations; ++iteration) {
-      robot.setPositions(q);
-      const Eigen::Matrix<double, 6, 1> e = tcpError(target);
+      Pose tcp;
+      const Eigen::MatrixXd j = kinematics.tcpJacobian(q, robot.tcpOffset(), tcp);
+      const Eigen::Matrix<double, 6, 1> e = tcpError(tcp, target);
       if (e.head<3>().norm() < kLocalIkTolerance && e.tail<3>().norm() < kLocalIkTolerance)
         return q;
-      const Eigen::MatrixXd full = robot.skeleton()->getWorldJacobian(
-          robot.tcpBody(), Eigen::Vector3d(robot.tcpOffset().translation()));
-      Eigen::MatrixXd j(6, n);
-      for (Eigen::Index k = 0; k < n; ++k) j.col(k) = full.col(static_cast<Eigen::Index>(dofs[k]));
       const Eigen::MatrixXd pinv =
           j.transpose() *
           (j * j.transpose() + kLocalIkDamping * Eigen::Matrix<double, 6, 6>::Identity()).inverse();
@@ -264,7 +261,7 @@ struct MotionPlanner::Impl {
   // The TCP's deviation at q from the line through `origin` along `offset` (m) and from
   // origin's orientation (rad), whichever is larger.
   double deviation(const JointVector& q, const Pose& origin, const Eigen::Vector3d& offset) {
-    const Pose tcp = robot.tcpPose(q);
+    const Pose tcp = tcpPose(q);
     const Eigen::Vector3d d = tcp.translation() - origin.translation();
     const Eigen::Vector3d u = offset.normalized();
     const double off_line = (d - d.dot(u) * u).norm();
@@ -279,7 +276,7 @@ struct MotionPlanner::Impl {
   // line at every waypoint and midway between two, collision-free in the current scene.
   std::optional<JointPath> straight(const JointVector& q0, const Eigen::Vector3d& offset,
                                     const char* what, MotionFailure* why) {
-    const Pose origin = robot.tcpPose(q0);
+    const Pose origin = tcpPose(q0);
     const int n = static_cast<int>(stepsUp(offset.norm() / params.straight_step - 1e-9));
     JointPath path{q0};
     for (int i = 1; i <= n; ++i) {
@@ -333,7 +330,7 @@ struct MotionPlanner::Impl {
   // TRANSIT's straight retreat from grasp configuration q or, reversed (`approach`), its
   // approach to q: back along the TCP's approach axis (its -z), in the scene as set.
   std::optional<JointPath> retreatSegment(const JointVector& q, bool approach, MotionFailure* why) {
-    return straight(q, -params.approach_distance * robot.tcpPose(q).linear().col(2),
+    return straight(q, -params.approach_distance * tcpPose(q).linear().col(2),
                     approach ? "approach" : "retreat", why);
   }
 
@@ -497,10 +494,10 @@ struct MotionPlanner::Impl {
   MotionParams params;
   Robot robot;
   CollisionScene scene;
+  CapsuleModel kinematics;  // the robot's forward kinematics and TCP Jacobian
   ob::SpaceInformationPtr si;
   std::shared_ptr<og::RRTConnect> rrt;
   std::shared_ptr<og::PathSimplifier> simplifier;
-  std::vector<std::size_t> dofs;          // skeleton DOF index of each arm joint
   std::vector<std::vector<Pose>> grasps;  // Robot::grasps of each object
   std::uint64_t seed = 1;
   std::uint32_t samplers = 0;  // samplers allocated since the last reseed

@@ -51,6 +51,8 @@ struct MotionParams {
       20;                ///< grasps tried by sampleGraspConfs (best ranked first) before giving up
   int ik_solutions = 8;  ///< IK solutions asked for per object pose
   bool shortcut = true;  ///< shortcut RRTConnect's path (OMPL PathSimplifier)
+  /// The state checks' geometry: the conservative capsule model (fast) or the exact shapes.
+  CollisionModel collision_model = CollisionModel::Capsules;
 };
 
 /// Why a query gave no result.

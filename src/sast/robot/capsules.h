@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <Eigen/Core>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sast/core/joints.h"
+#include "sast/core/pose.h"
+#include "sast/robot/robot.h"
+
+namespace sast {
+
+/// The points within `radius` of the segment a-b (a == b: a sphere).
+struct Capsule {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+
+/// A conservative capsule model of a robot's collision geometry, with its own forward kinematics
+/// (no DART skeleton update), for the motion planner's fast checks (docs/motion.md).
+///
+/// Every collision shape of every body becomes capsules that contain it: a capsule is itself, a
+/// sphere a capsule of length 0, a cylinder the capsule of its radius and height, a box one
+/// capsule along its longest axis (radius: the half diagonal of the other two), or, when the box
+/// is flat, up to four side by side; any other shape (meshes) is treated as its bounding box.
+/// The finger joints (Robot::fingerJoints()) move with setFingers(); other joints that are not
+/// planned keep the positions the robot's skeleton has when the model is built. Arm and finger
+/// joints must be revolute or prismatic (InputError otherwise).
+class CapsuleModel {
+ public:
+  /// A body node of the skeleton that has collision shapes or is on the way to one.
+  struct Body {
+    std::string name;
+    int parent = -1;       ///< index of the parent body, -1 for the root
+    int part = 0;  ///< rigid part: bodies joined by joints that are not arm joints (fingers too)
+    bool in_hand = false;  ///< in the TCP body's rigid part (the hand, fingers included)
+  };
+
+  explicit CapsuleModel(const Robot& robot);
+
+  /// Every body node, in skeleton order (parents first).
+  const std::vector<Body>& bodies() const { return bodies_; }
+  /// Number of capsules.
+  std::size_t size() const { return capsules_.size(); }
+  /// The body a capsule belongs to.
+  int bodyOf(std::size_t capsule) const { return capsule_body_[capsule]; }
+  /// Index of the TCP body (Robot::tcpBody()).
+  int tcpBody() const { return tcp_body_; }
+
+  /// Sets finger joints (skeleton DOF index, position), as Robot::fingerPositions() gives them;
+  /// other DOFs are ignored.
+  void setFingers(const std::vector<std::pair<std::size_t, double>>& positions);
+
+  /// Forward kinematics: every capsule in the world at q (out is resized to size()), and the
+  /// world pose of the TCP body's frame. q must have the robot's dof() values.
+  void pose(const JointVector& q, std::vector<Capsule>& out, Pose& tcp_body) const;
+
+  /// Forward kinematics of the TCP alone: its world pose at q (tcp_offset: the TCP in the TCP
+  /// body's frame, Robot::tcpOffset()), the same as Robot::tcpPose() without a skeleton update.
+  Pose tcpPose(const JointVector& q, const Pose& tcp_offset) const;
+  /// The TCP's world Jacobian at q (6 x dof: angular rows first, then linear, as DART's
+  /// getWorldJacobian), and its pose in `tcp`.
+  Eigen::MatrixXd tcpJacobian(const JointVector& q, const Pose& tcp_offset, Pose& tcp) const;
+
+ private:
+  // A moving frame: the frame of an arm or finger joint after the joint's motion (the root: the
+  // root body's frame, fixed).
+  struct Part {
+    int parent = -1;                ///< parent frame, -1 for the root
+    int joint = -1;                 ///< index into q, -1 for the root and fingers
+    int finger = -1;                ///< index into fingers_ for a finger joint
+    bool prismatic = false;         ///< else revolute
+    Eigen::Vector3d axis{0, 0, 1};  ///< joint axis in the joint frame (unit)
+    Pose fixed = Pose::Identity();  ///< parent part frame -> joint frame before the motion
+  };
+  // Frames at q (rotation, origin), parents first.
+  void partFrames(const JointVector& q, std::vector<Eigen::Matrix3d>& rot,
+                  std::vector<Eigen::Vector3d>& pos) const;
+  // The TCP in the world from the part frames.
+  Pose tcpFrom(const std::vector<Eigen::Matrix3d>& rot, const std::vector<Eigen::Vector3d>& pos,
+               const Pose& tcp_offset) const;
+
+  std::vector<Body> bodies_;
+  std::vector<Part> parts_;
+  std::vector<Capsule> capsules_;  ///< in their part's frame
+  std::vector<int> capsule_part_, capsule_body_;  ///< frame (parts_), body
+  std::vector<double> fingers_;                    ///< finger joint positions
+  std::vector<std::size_t> finger_dofs_;           ///< their skeleton DOF indices
+  int tcp_body_ = -1;
+  int tcp_frame_ = 0;                    ///< the TCP body's frame (parts_)
+  Pose tcp_in_part_ = Pose::Identity();  ///< TCP body frame in that frame
+};
+
+/// A configuration drawn uniformly within the robot's joint limits (the calibrations of the
+/// collision scenes, tests and benchmarks).
+JointVector randomConfiguration(const Robot& robot, std::mt19937_64& rng);
+
+}  // namespace sast

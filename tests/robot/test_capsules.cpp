@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The capsule model: its forward kinematics and TCP Jacobian agree with DART's skeleton, and its
+// capsules contain every link shape (the Panda and the URDF arm with boxes, cylinders, a mesh).
+#include <gtest/gtest.h>
+
+#include <dart/dynamics/BodyNode.hpp>
+#include <dart/dynamics/DegreeOfFreedom.hpp>
+#include <dart/dynamics/Joint.hpp>
+#include <dart/dynamics/Skeleton.hpp>
+#include <random>
+
+#include "arm6.h"
+#include "sast/robot/capsules.h"
+
+namespace sast {
+namespace {
+
+RobotSpec panda() {
+  RobotSpec spec;
+  spec.model = "panda";
+  spec.base = poseFromXyzRpy({0.1, -0.2, 0.05}, {0, 0, 0.3});
+  return spec;
+}
+
+// Points of a link shape (corners and face centres of boxes, rims of cylinders and capsules,
+// poles of spheres), in the world.
+std::vector<Eigen::Vector3d> samplePoints(const LinkShape& s) {
+  std::vector<Eigen::Vector3d> local;
+  const auto grid = [&](const Eigen::Vector3d& half) {
+    for (int x = -1; x <= 1; ++x)
+      for (int y = -1; y <= 1; ++y)
+        for (int z = -1; z <= 1; ++z) local.push_back(half.cwiseProduct(Eigen::Vector3d(x, y, z)));
+  };
+  switch (s.kind) {
+    case LinkShape::Box:
+      grid(s.size / 2);
+      break;
+    case LinkShape::Sphere:
+      grid(Eigen::Vector3d::Constant(s.radius / std::sqrt(3.0)));
+      for (int i = 0; i < 3; ++i) local.push_back(s.radius * Eigen::Vector3d::Unit(i));
+      break;
+    case LinkShape::Cylinder:
+    case LinkShape::Capsule: {
+      const double h = s.length / 2 + (s.kind == LinkShape::Capsule ? s.radius : 0);
+      for (int k = 0; k < 16; ++k) {
+        const double a = k * M_PI / 8;
+        for (const double z : {-s.length / 2, 0.0, s.length / 2})
+          local.emplace_back(s.radius * std::cos(a), s.radius * std::sin(a), z);
+      }
+      local.emplace_back(0, 0, h);
+      local.emplace_back(0, 0, -h);
+      break;
+    }
+  }
+  std::vector<Eigen::Vector3d> out;
+  for (const Eigen::Vector3d& p : local) out.push_back(s.pose * p);
+  return out;
+}
+
+double distanceToSegment(const Eigen::Vector3d& x, const Capsule& c) {
+  const Eigen::Vector3d d = c.b - c.a;
+  const double t =
+      d.squaredNorm() > 0 ? std::clamp((x - c.a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (c.a + t * d - x).norm();
+}
+
+class CapsuleModelTest : public ::testing::TestWithParam<int> {
+ protected:
+  Robot robot{GetParam() == 0 ? panda() : arm6()};
+};
+
+TEST_P(CapsuleModelTest, KinematicsAgreeWithDart) {
+  const CapsuleModel model(robot);
+  std::mt19937_64 rng(5);
+  for (int k = 0; k < 50; ++k) {
+    const JointVector q = randomConfiguration(robot, rng);
+    Pose tcp;
+    const Eigen::MatrixXd j = model.tcpJacobian(q, robot.tcpOffset(), tcp);
+    const Pose expected = robot.tcpPose(q);  // sets the skeleton to q
+    EXPECT_TRUE(tcp.isApprox(expected, 1e-12)) << k;
+    EXPECT_TRUE(model.tcpPose(q, robot.tcpOffset()).isApprox(expected, 1e-12)) << k;
+    const Eigen::MatrixXd full = robot.skeleton()->getWorldJacobian(
+        robot.tcpBody(), Eigen::Vector3d(robot.tcpOffset().translation()));
+    for (std::size_t i = 0; i < robot.dof(); ++i) {
+      const auto dof = robot.skeleton()->getJoint(robot.jointNames()[i])->getDof(0);
+      EXPECT_LT((j.col(i) - full.col(dof->getIndexInSkeleton())).norm(), 1e-9) << k << " " << i;
+    }
+  }
+}
+
+TEST_P(CapsuleModelTest, CapsulesContainEveryLinkShape) {
+  const CapsuleModel model(robot);
+  std::mt19937_64 rng(6);
+  for (int k = 0; k < 10; ++k) {
+    const JointVector q = randomConfiguration(robot, rng);
+    std::vector<Capsule> caps;
+    Pose tcp_body;
+    model.pose(q, caps, tcp_body);
+    EXPECT_TRUE(tcp_body.isApprox(robot.tcpPose(q) * robot.tcpOffset().inverse(), 1e-12));
+    for (const LinkShape& shape : robot.linkShapes(q)) {
+      for (const Eigen::Vector3d& p : samplePoints(shape)) {
+        bool inside = false;
+        for (std::size_t c = 0; c < caps.size() && !inside; ++c)
+          inside = model.bodies()[model.bodyOf(c)].name == shape.link &&
+                   distanceToSegment(p, caps[c]) <= caps[c].radius + 1e-9;
+        EXPECT_TRUE(inside) << shape.link << " point " << p.transpose();
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, CapsuleModelTest, ::testing::Values(0, 1));
+
+}  // namespace
+}  // namespace sast
