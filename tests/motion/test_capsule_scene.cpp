@@ -6,6 +6,7 @@
 
 #include <iostream>
 
+#include "sast/io/problem_io.h"
 #include "sast/motion/capsule_scene.h"
 #include "sast/problems/generators.h"
 #include "sast/robot/capsules.h"
@@ -95,37 +96,54 @@ void report(const std::string& what, const Counts& c) {
   std::cout << "\n";
 }
 
+// Random configurations and configurations at grasps in `problem`'s start arrangement: no
+// collision missed, few extra ones.
+void expectConservative(const Problem& problem, std::uint64_t seed, int uniform, int near) {
+  Robot robot(problem.robot());
+  ValidationScene exact(problem, robot, 1e-3, 2e-3);
+  CapsuleScene capsules(problem, robot, 2e-3);
+  capsules.setArrangement(problem.start());
+  Robot exact_robot(problem.robot());
+  CollisionScene planner_exact(problem, exact_robot, 2e-3, CollisionModel::Exact);
+  planner_exact.setArrangement(problem.start());
+  Scenes scenes{exact, capsules, planner_exact};
+  std::mt19937_64 rng(seed);
+  Counts random, near_free, near_held;
+  for (int k = 0; k < uniform; ++k)
+    compare(scenes, problem.start(), -1, Pose::Identity(), randomConfiguration(robot, rng), random);
+  nearObjects(problem, robot, scenes, near, rng, near_free, near_held);
+  const std::string name = problem.name();
+  report(name + " uniform", random);
+  report(name + " at grasps, empty hand", near_free);
+  report(name + " at grasps, holding", near_held);
+  for (const Counts* c : {&random, &near_free, &near_held}) {
+    EXPECT_EQ(c->missed, 0) << name << ": first missed collision " << c->first_missed;
+    // Both kinds of configurations contain collisions and free ones: the test can fail.
+    EXPECT_GT(c->validator_collisions, 0) << name;
+    EXPECT_LT(c->validator_collisions, c->configurations) << name;
+    // Extra collisions: few beyond those of the planner's exact scene (which holds the object at
+    // full size, raised, where the validator shrinks it: 30-40 % of the free configurations
+    // holding one in a stack).
+    EXPECT_LT(c->falsePositiveShare() - c->exactFalsePositiveShare(), 0.1) << name;
+  }
+}
+
 TEST(CapsuleScene, ConservativeOnTheFamiliesScenes) {
-  constexpr int kUniform = 2000, kNear = 1000;
-  for (const std::string& family : problemFamilies()) {
-    for (const std::uint64_t seed : {1, 2}) {
-      const Problem problem = generate(family, seed);
-      Robot robot(problem.robot());
-      ValidationScene exact(problem, robot, 1e-3, 2e-3);
-      CapsuleScene capsules(problem, robot, 2e-3);
-      capsules.setArrangement(problem.start());
-      Robot exact_robot(problem.robot());
-      CollisionScene planner_exact(problem, exact_robot, 2e-3, CollisionModel::Exact);
-      planner_exact.setArrangement(problem.start());
-      Scenes scenes{exact, capsules, planner_exact};
-      std::mt19937_64 rng(seed);
-      Counts random, near_free, near_held;
-      for (int k = 0; k < kUniform; ++k)
-        compare(scenes, problem.start(), -1, Pose::Identity(), randomConfiguration(robot, rng),
-                random);
-      nearObjects(problem, robot, scenes, kNear, rng, near_free, near_held);
-      const std::string name = problem.name();
-      report(name + " uniform", random);
-      report(name + " at grasps, empty hand", near_free);
-      report(name + " at grasps, holding", near_held);
-      for (const Counts* c : {&random, &near_free, &near_held}) {
-        EXPECT_EQ(c->missed, 0) << name << ": first missed collision " << c->first_missed;
-        // Both kinds of configurations contain collisions and free ones: the test can fail.
-        EXPECT_GT(c->validator_collisions, 0) << name;
-        EXPECT_LT(c->validator_collisions, c->configurations) << name;
-        EXPECT_LT(c->falsePositiveShare(), 0.1) << name;
-      }
-    }
+  for (const std::string& family : problemFamilies())
+    for (const std::uint64_t seed : {1, 2})
+      expectConservative(generate(family, seed), seed, 2000, 1000);
+}
+
+// URDF arms keep the exact model (CollisionScene's comment says why), the built-in Panda gets
+// the capsules.
+TEST(CapsuleScene, UrdfArmsFallBackToTheExactModel) {
+  for (const char* file : {"swap_panda_like.yaml", "swap_arm6.yaml", "swap_panda.yaml"}) {
+    const Problem problem = loadProblem(std::string(SAST_TEST_DATA) + "/" + file);
+    Robot robot(problem.robot());
+    const CollisionScene scene(problem, robot);
+    EXPECT_EQ(scene.model(),
+              problem.robot().urdf.empty() ? CollisionModel::Capsules : CollisionModel::Exact)
+        << file;
   }
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The capsule model: its forward kinematics and TCP Jacobian agree with DART's skeleton, and its
-// capsules contain every link shape (the Panda and the URDF arm with boxes, cylinders, a mesh).
+// capsules contain every link shape (the Panda and the URDF arm with boxes, cylinders, a mesh,
+// its finger at any opening).
 #include <gtest/gtest.h>
 
 #include <dart/dynamics/BodyNode.hpp>
@@ -89,10 +90,14 @@ TEST_P(CapsuleModelTest, KinematicsAgreeWithDart) {
 }
 
 TEST_P(CapsuleModelTest, CapsulesContainEveryLinkShape) {
-  const CapsuleModel model(robot);
+  CapsuleModel model(robot);
   std::mt19937_64 rng(6);
   for (int k = 0; k < 10; ++k) {
     const JointVector q = randomConfiguration(robot, rng);
+    // The fingers (the URDF arm's; the built-in Panda has none) at an opening of their range.
+    const double width = robot.gripper().max_opening * (k % 3) / 2;
+    robot.setFingerOpening(width);
+    model.setFingers(robot.fingerPositions(width));
     std::vector<Capsule> caps;
     Pose tcp_body;
     model.pose(q, caps, tcp_body);

@@ -405,7 +405,7 @@ struct CapsuleScene::Impl {
   Pose tcp_offset;
   double raise = 0;  // m, world +z: the held object's resting-contact allowance
   std::vector<Solid> obstacles, objects;
-  std::vector<Shape> shapes;  // of the objects
+  std::vector<Shape> shapes;       // of the objects
   std::vector<std::string> names;  // obstacles, then objects
   std::vector<Group> groups;
   std::vector<SelfPair> self;
@@ -438,8 +438,8 @@ void CapsuleScene::setHeld(int o, const Pose& grasp) {
   // The fingers, as CollisionScene's exact model: open with an empty hand, closed to the
   // object's width while holding it.
   const Robot& r = impl_->robot;
-  impl_->model.setFingers(r.fingerPositions(o >= 0 ? r.graspWidth(impl_->shapes[o], grasp)
-                                                   : r.gripper().max_opening));
+  impl_->model.setFingers(
+      r.fingerPositions(o >= 0 ? r.graspWidth(impl_->shapes[o], grasp) : r.gripper().max_opening));
 }
 
 void CapsuleScene::setHeldAllowance(bool on) { impl_->allowance = on; }

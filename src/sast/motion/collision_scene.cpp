@@ -290,6 +290,11 @@ struct CollisionScene::Impl {
 
 CollisionScene::CollisionScene(const Problem& problem, Robot& robot, double held_tolerance,
                                CollisionModel model) {
+  // URDF arms keep the exact model: their meshes count as bounding boxes, far from their
+  // shape, and the calibration on the capsules drops self pairs the real links do not always
+  // touch (the six-joint test arm missed a forearm vs wrist collision; docs/motion.md).
+  if (!problem.robot().urdf.empty()) model = CollisionModel::Exact;
+  model_ = model;
   if (model == CollisionModel::Exact)
     impl_ = std::make_unique<Impl>(problem, robot, held_tolerance);
   else
@@ -352,5 +357,7 @@ bool CollisionScene::valid(const JointVector& q, std::string* why) {
 }
 
 std::size_t CollisionScene::checks() const { return checks_; }
+
+CollisionModel CollisionScene::model() const { return model_; }
 
 }  // namespace sast

@@ -20,11 +20,11 @@ enum class CollisionModel {
 };
 
 /// The robot in the world, for motion planning (docs/motion.md). With CollisionModel::Capsules
-/// (the default) every query goes to a CapsuleScene (its class comment says which pairs it
-/// checks); with CollisionModel::Exact, to one DART collision group (FCL
-/// primitive shapes) holding the robot's links, the obstacles, the objects and, per object, a
-/// copy that can be attached rigidly to the TCP body. Object poses and the held object are set
-/// per query; a state check only moves the arm. One instance per thread.
+/// (the default; the built-in Panda only, URDF arms get Exact) every query goes to a CapsuleScene
+/// (its class comment says which pairs it checks); with CollisionModel::Exact, to one DART
+/// collision group (FCL primitive shapes) holding the robot's links, the obstacles, the objects
+/// and, per object, a copy that can be attached rigidly to the TCP body. Object poses and the held
+/// object are set per query; a state check only moves the arm. One instance per thread.
 ///
 /// Pairs checked: robot links with each other except within a rigid part (links joined by joints
 /// that are not planned, such as the hand and its fingers), between adjacent parts and between
@@ -62,11 +62,15 @@ class CollisionScene {
   bool valid(const JointVector& q, std::string* why = nullptr);
   /// Number of valid() calls so far.
   std::size_t checks() const;
+  /// The model that answers valid(): the one asked for, except that URDF arms always get
+  /// CollisionModel::Exact.
+  CollisionModel model() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;              // Exact
   std::unique_ptr<CapsuleScene> capsules_;  // Capsules
+  CollisionModel model_ = CollisionModel::Capsules;
   std::size_t objects_ = 0;
   int held_ = -1;
   std::size_t checks_ = 0;

@@ -34,8 +34,8 @@ class CapsuleModel {
   /// A body node of the skeleton that has collision shapes or is on the way to one.
   struct Body {
     std::string name;
-    int parent = -1;       ///< index of the parent body, -1 for the root
-    int part = 0;  ///< rigid part: bodies joined by joints that are not arm joints (fingers too)
+    int parent = -1;  ///< index of the parent body, -1 for the root
+    int part = 0;     ///< rigid part: bodies joined by joints that are not arm joints (fingers too)
     bool in_hand = false;  ///< in the TCP body's rigid part (the hand, fingers included)
   };
 
@@ -85,10 +85,10 @@ class CapsuleModel {
 
   std::vector<Body> bodies_;
   std::vector<Part> parts_;
-  std::vector<Capsule> capsules_;  ///< in their part's frame
+  std::vector<Capsule> capsules_;                 ///< in their part's frame
   std::vector<int> capsule_part_, capsule_body_;  ///< frame (parts_), body
-  std::vector<double> fingers_;                    ///< finger joint positions
-  std::vector<std::size_t> finger_dofs_;           ///< their skeleton DOF indices
+  std::vector<double> fingers_;                   ///< finger joint positions
+  std::vector<std::size_t> finger_dofs_;          ///< their skeleton DOF indices
   int tcp_body_ = -1;
   int tcp_frame_ = 0;                    ///< the TCP body's frame (parts_)
   Pose tcp_in_part_ = Pose::Identity();  ///< TCP body frame in that frame
