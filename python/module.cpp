@@ -152,6 +152,13 @@ void bindPlanner(py::module_& m) {
       .value("Upright", SampleOrientation::Upright,
              "as in the start or goal, turned about the vertical (the default)");
 
+  py::enum_<CollisionModel>(m, "CollisionModel",
+                            "The geometry of the motion planner's state checks.")
+      .value("Capsules", CollisionModel::Capsules,
+             "a conservative capsule model of the built-in Panda (the default; URDF arms: Exact)")
+      .value("Exact", CollisionModel::Exact,
+             "the robot's own collision shapes through FCL (`--exact-checks`)");
+
   Params<MotionParams>(m, "MotionParams", "Parameters of the motion planner (docs/motion.md).")
       .field("transit_timeout", &MotionParams::transit_timeout, "s of RRTConnect per TRANSIT")
       .field("transfer_timeout", &MotionParams::transfer_timeout, "s of RRTConnect per TRANSFER")
@@ -172,7 +179,9 @@ void bindPlanner(py::module_& m) {
       .field("grasp_attempts", &MotionParams::grasp_attempts,
              "grasps tried by SampleGraspConfs before giving up")
       .field("ik_solutions", &MotionParams::ik_solutions, "IK solutions asked for per object pose")
-      .field("shortcut", &MotionParams::shortcut, "shortcut RRTConnect's paths");
+      .field("shortcut", &MotionParams::shortcut, "shortcut RRTConnect's paths")
+      .field("collision_model", &MotionParams::collision_model,
+             "the state checks' geometry (`--exact-checks`: Exact)");
 
   Params<SamplerParams>(m, "SamplerParams", "Parameters of SampleArrangement.")
       .field("threads", &SamplerParams::threads, "sampling threads (`--threads`)")

@@ -73,6 +73,7 @@ def test_parameters_are_the_structs_fields():
     assert params.sampler.orientation == sast.SampleOrientation.Upright
     assert params.motion.transit_timeout == 2.5
     assert params.motion.transfer_timeout == 1.0  # the library's default
+    assert params.motion.collision_model == sast.CollisionModel.Capsules
     params.sampler.threads = 3  # nested structs are changed in place
     params.motion = {"shortcut": False}
     assert params.sampler.threads == 3 and not params.motion.shortcut
