@@ -36,7 +36,8 @@ inline constexpr int kMaxTrials = 100000;                       ///< --trials, f
 /// Help of --uniform-orientations, a flag of `sast plan` and `sast bench`.
 inline constexpr const char* kUniformOrientationsHelp =
     "SampleArrangement as in the paper: object orientations uniform over SO(3) (default: each "
-    "object upright as in its start or goal, turned about the vertical; docs/planner.md)";
+    "object in a resting pose, its start or goal one preferred, turned about the vertical; "
+    "docs/planner.md)";
 
 /// Help of --exact-checks (plan and bench).
 inline constexpr const char* kExactChecksHelp =

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <map>
 
 #include "sast/io/problem_io.h"
 #include "sast/planner/sampler.h"
@@ -39,15 +40,18 @@ Eigen::Vector3d upInObject(const Pose& p) {
   return p.linear().transpose() * Eigen::Vector3d::UnitZ();
 }
 
-TEST(SamplePose, UprightKeepsAFaceUpThatTheProblemShows) {
+TEST(SamplePose, ReferenceOrientationsKeepAFaceUpThatTheProblemShows) {
   // rotate: every cube is turned 45 degrees about the vertical in start and goal.
   const Problem problem = generate("rotate", 3);
   std::mt19937_64 rng(7);
+  SamplerParams only_references;
+  only_references.reference_share = 1;
+  only_references.uniform_share = 0;
   double largest_yaw_change = 0;
   for (int k = 0; k < 200; ++k) {
     const int o = k % 6;
     const std::size_t i = static_cast<std::size_t>(o);
-    const Pose p = samplePose(problem, o, SampleOrientation::Upright, rng);
+    const Pose p = samplePose(problem, o, only_references, rng);
     const Eigen::Vector3d up = upInObject(p);
     EXPECT_TRUE(up.isApprox(upInObject(problem.start()[i]), 1e-12) ||
                 up.isApprox(upInObject(problem.goal()[i]), 1e-12))
@@ -65,10 +69,45 @@ TEST(SamplePose, UprightKeepsAFaceUpThatTheProblemShows) {
 TEST(SamplePose, UniformTurnsObjectsOverSo3) {
   const Problem problem = generate("reverse", 1);
   std::mt19937_64 rng(7);
+  SamplerParams uniform;
+  uniform.orientation = SampleOrientation::Uniform;
   int upright = 0;
   for (int k = 0; k < 200; ++k)
-    upright += upInObject(samplePose(problem, 0, SampleOrientation::Uniform, rng)).z() > 0.99;
+    upright += upInObject(samplePose(problem, 0, uniform, rng)).z() > 0.99;
   EXPECT_LT(upright, 20) << "about 1 in 200 uniform rotations is within 8 degrees of upright";
+}
+
+// The default draws resting poses: every face of a box down (any yaw), both ends of a can and
+// its side, start and goal orientations among them, and a few uniform ones.
+TEST(SamplePose, RestingPosesShowEveryFaceDown) {
+  Problem::Data d = loadProblem(kData + "standup.yaml").data();
+  d.objects.push_back({"can", Shape::cylinder(0.03, 0.08), 0.2});
+  d.start.push_back(poseFromXyzRpy({0.4, 0.2, 0.04}, {0, 0, 0}));
+  d.goal.push_back(d.start.back());
+  const Problem problem(d);
+  std::mt19937_64 rng(3);
+  const SamplerParams params;             // Resting, 50 % references, 5 % uniform
+  std::map<int, int> box_down, can_down;  // local axis (1-3, signed) pointing down: count
+  int tilted = 0;
+  for (int k = 0; k < 600; ++k) {
+    for (int o : {0, 1}) {
+      const Eigen::Vector3d down = -upInObject(samplePose(problem, o, params, rng));
+      int axis = 0;
+      for (int a = 0; a < 3; ++a)
+        if (std::abs(down[a]) > 1 - 1e-9) axis = (a + 1) * (down[a] > 0 ? 1 : -1);
+      if (o == 1 && axis == 0 && std::abs(down.z()) < 1e-9) axis = 9;  // lying on its side
+      if (axis == 0)
+        ++tilted;
+      else
+        ++(o == 0 ? box_down : can_down)[axis];
+    }
+  }
+  EXPECT_EQ(box_down.size(), 6u) << "every face of the box down";
+  EXPECT_GT(box_down[1], box_down[2]) << "its start face (+x down) preferred";
+  EXPECT_GT(box_down[-3], box_down[2]) << "its goal face (-z down) preferred";
+  EXPECT_EQ(can_down.size(), 3u) << "both ends and the side of the can";
+  EXPECT_GT(tilted, 20) << "about 5 % uniform";
+  EXPECT_LT(tilted, 110);
 }
 
 std::vector<Arrangement> firstSamples(const Problem& problem, const SamplerParams& params,

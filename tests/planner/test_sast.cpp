@@ -62,6 +62,29 @@ TEST(Sast, LaysAPlankOnTheTableWithTheCubesOnIt) {
   expectValidPlan(problem, result.plan);
 }
 
+// The goal shows the box on another face than the start: the resting-pose sampler reaches it.
+TEST(Sast, StandsALyingBoxUp) {
+  const Problem problem = loadProblem(kData + "standup.yaml");
+  Sast planner(problem, testParams(1, 300));
+  const SastResult result = planner.solve();
+  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
+  expectValidPlan(problem, result.plan);
+}
+
+// The paper's uniform orientations on cubes that declare their symmetry: the goal test, Connect
+// and the distance take a cube on any face as the same cube, so its plans pass the validator.
+TEST(Sast, UniformOrientationsWithSymmetricCubes) {
+  Problem::Data d = loadProblem(kData + "swap2.yaml").data();
+  for (Object& o : d.objects) o.symmetry = Symmetry::Cube;
+  const Problem problem(d);
+  SastParams params = testParams(2, 300);
+  params.sampler.orientation = SampleOrientation::Uniform;
+  Sast planner(problem, params);
+  const SastResult result = planner.solve();
+  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
+  expectValidPlan(problem, result.plan);
+}
+
 TEST(Sast, WithoutMotionChecksPlansTheMotionsAfterwards) {
   const Problem problem = loadProblem(kData + "swap2.yaml");
   SastParams params = testParams(3, 120);

@@ -111,6 +111,12 @@ Problem::Problem(Data data) : d_(std::move(data)) {
     unique(d_.objects[i].name, where);
     checkShape(d_.objects[i].shape, where);
     requireInRange(d_.objects[i].mass, limits::kMinMass, limits::kMaxMass, where + ".mass", " kg");
+    const Shape& s = d_.objects[i].shape;
+    const Symmetry sym = d_.objects[i].symmetry;
+    if (sym != Symmetry::None && s.type != Shape::Type::Box)
+      throw InputError(where + ".symmetry: '" + symmetryName(sym) + "' needs a box");
+    if (sym == Symmetry::Cube && (s.size.maxCoeff() - s.size.minCoeff() > 1e-9 * s.size.maxCoeff()))
+      throw InputError(where + ".symmetry: 'cube' needs a box with three equal sides");
   }
   if (d_.start.size() != d_.objects.size()) throw InputError("start: needs one pose per object");
   if (d_.goal.size() != d_.objects.size()) throw InputError("goal: needs one pose per object");
@@ -147,6 +153,12 @@ Problem::Problem(Data data) : d_(std::move(data)) {
     if (!(d_.workspace.min[i] <= d_.workspace.max[i]))
       throw InputError("workspace: min must not exceed max");
   }
+}
+
+std::vector<Symmetry> Problem::symmetries() const {
+  std::vector<Symmetry> s;
+  for (const Object& o : d_.objects) s.push_back(o.symmetry);
+  return s;
 }
 
 int Problem::objectIndex(const std::string& name) const {

@@ -9,6 +9,7 @@
 
 #include "sast/core/limits.h"
 #include "sast/core/pose.h"
+#include "sast/core/symmetry.h"
 
 namespace sast {
 
@@ -43,6 +44,9 @@ struct Object {
   std::string name;
   Shape shape;
   double mass = 0.1;  ///< kg
+  /// Turns of its own frame after which it looks the same: poses that differ by one are the
+  /// same pose for the goal test, Connect and the arrangement distance (docs/formats.md).
+  Symmetry symmetry = Symmetry::None;
 };
 
 /// Parallel-jaw gripper of a URDF robot.
@@ -118,6 +122,9 @@ class Problem {
   const Arrangement& start() const { return d_.start; }
   const Arrangement& goal() const { return d_.goal; }
   const Data& data() const { return d_; }
+
+  /// Each object's symmetry, indexed like objects().
+  std::vector<Symmetry> symmetries() const;
 
   /// Index of the object called `name`, or -1.
   int objectIndex(const std::string& name) const;

@@ -278,9 +278,15 @@ Problem parseDocument(const YAML::Node& root, const fs::path& base_dir) {
   if (objs.size() == 0) objs.fail("needs at least one object");
   for (std::size_t i = 0; i < objs.size(); ++i) {
     const Reader e = objs.at(i);
-    e.allowKeys({"name", "shape", "size", "radius", "length", "mass"});
+    e.allowKeys({"name", "shape", "size", "radius", "length", "mass", "symmetry"});
     Object o{e.required("name").string(), readShape(e), 0.1};
     if (e.has("mass")) o.mass = e.child("mass").number();
+    if (e.has("symmetry")) {
+      const Reader sym = e.child("symmetry");
+      const std::optional<Symmetry> s = symmetryFromName(sym.string());
+      if (!s) sym.fail("must be one of none, box, cube");
+      o.symmetry = *s;
+    }
     d.objects.push_back(o);
   }
   // Duplicate names are checked by Problem; check them first here so that the arrangement
@@ -425,7 +431,10 @@ std::string problemToYaml(const Problem& p) {
   for (const Object& o : p.objects()) {
     e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << o.name;
     emitShape(e, o.shape);
-    e << YAML::Key << "mass" << YAML::Value << o.mass << YAML::EndMap;
+    e << YAML::Key << "mass" << YAML::Value << o.mass;
+    if (o.symmetry != Symmetry::None)
+      e << YAML::Key << "symmetry" << YAML::Value << symmetryName(o.symmetry);
+    e << YAML::EndMap;
   }
   e << YAML::EndSeq;
   e << YAML::Key << "start" << YAML::Value;

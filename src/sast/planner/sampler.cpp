@@ -25,16 +25,54 @@ Pose uniformPose(const Workspace& workspace, std::mt19937_64& rng) {
   return poseFromXyzQuat(xyz, q);
 }
 
-Pose samplePose(const Problem& problem, int o, SampleOrientation orientation,
-                std::mt19937_64& rng) {
+namespace {
+
+/// A resting orientation of `shape` drawn uniformly (see SampleOrientation::Resting), before the
+/// turn about the vertical; nullopt for a sphere, which rests in any orientation.
+std::optional<Eigen::Matrix3d> restingOrientation(const Shape& shape, std::mt19937_64& rng) {
+  const int side = std::uniform_int_distribution<int>(0, 5)(rng);
+  switch (shape.type) {
+    case Shape::Type::Sphere:
+      return std::nullopt;
+    case Shape::Type::Box: {
+      // The face whose outward normal is ±axis `side % 3` turned to face down.
+      const Eigen::Vector3d normal = (side < 3 ? 1.0 : -1.0) * Eigen::Vector3d::Unit(side % 3);
+      return Eigen::Quaterniond::FromTwoVectors(normal, -Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
+    }
+    case Shape::Type::Cylinder: {
+      if (side < 2)
+        return side == 0 ? Eigen::Matrix3d::Identity()
+                         : Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+      const double roll = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+      return (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()) *
+              Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()))
+          .toRotationMatrix();
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Pose samplePose(const Problem& problem, int o, const SamplerParams& params, std::mt19937_64& rng) {
   Pose pose = uniformPose(problem.workspace(), rng);
-  if (orientation == SampleOrientation::Uniform) return pose;
+  if (params.orientation == SampleOrientation::Uniform) return pose;
   const std::size_t i = static_cast<std::size_t>(o);
-  const Pose& reference =
-      std::bernoulli_distribution(0.5)(rng) ? problem.start()[i] : problem.goal()[i];
+  const double kind = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  Eigen::Matrix3d rest;
+  if (kind < params.reference_share) {
+    rest = std::bernoulli_distribution(0.5)(rng) ? problem.start()[i].linear()
+                                                 : problem.goal()[i].linear();
+  } else if (kind < params.reference_share + params.uniform_share) {
+    return pose;
+  } else {
+    const std::optional<Eigen::Matrix3d> r = restingOrientation(problem.objects()[i].shape, rng);
+    if (!r) return pose;
+    rest = *r;
+  }
   const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
-  pose.linear() =
-      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * reference.linear();
+  pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * rest;
   return pose;
 }
 
@@ -44,7 +82,7 @@ std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rn
   const Problem& problem = sim.problem();
   Arrangement a(problem.objects().size());
   for (std::size_t i = 0; i < a.size(); ++i)
-    a[i] = samplePose(problem, static_cast<int>(i), params.orientation, rng);
+    a[i] = samplePose(problem, static_cast<int>(i), params, rng);
   CollisionReport report;
   int redraws = 0;
   while (!sim.collisionFree(a, &report)) {
@@ -52,7 +90,7 @@ std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rn
     const int ia = problem.objectIndex(report.a), ib = problem.objectIndex(report.b);
     int redraw = ia >= 0 ? ia : ib;
     if (ia >= 0 && ib >= 0 && std::bernoulli_distribution(0.5)(rng)) redraw = ib;
-    a[static_cast<std::size_t>(redraw)] = samplePose(problem, redraw, params.orientation, rng);
+    a[static_cast<std::size_t>(redraw)] = samplePose(problem, redraw, params, rng);
   }
   return sim.settle(a, params.settle_time, stop);
 }

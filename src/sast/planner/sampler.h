@@ -23,23 +23,27 @@
 
 namespace sast {
 
-/// Parameters of SampleArrangement.
 /// How SampleArrangement draws object orientations.
 enum class SampleOrientation {
   /// The paper's uniform poses: orientation uniform over SO(3).
   Uniform,
-  /// The object's orientation in the start or the goal arrangement (either, at random), turned
-  /// by a uniform angle about the world's vertical: the object keeps a face up that it shows in
-  /// the problem, so that a grasp from above at its start or goal pose is one from above here too.
-  Upright,
+  /// The object's resting poses, each turned by a uniform angle about the world's vertical: with
+  /// probability SamplerParams::reference_share its start or goal orientation (either, at
+  /// random), with SamplerParams::uniform_share uniform over SO(3), otherwise a resting pose
+  /// drawn uniformly (a box: one of its 6 faces down; a cylinder: an end down, either, or lying
+  /// on its side, rolled uniformly about its axis; a sphere: any orientation).
+  Resting,
 };
 
+/// Parameters of SampleArrangement.
 struct SamplerParams {
   int threads = 1;  ///< sampling threads, each with its own Simulator
-  SampleOrientation orientation = SampleOrientation::Upright;  ///< object orientations drawn
-  double settle_time = 1.0;    ///< s, simulated time allowed for a sample to come to rest
-  int pose_attempts = 1000;    ///< pose redraws allowed to remove intersections, then restart
-  std::size_t queue_size = 4;  ///< samples kept ready per thread
+  SampleOrientation orientation = SampleOrientation::Resting;  ///< object orientations drawn
+  double reference_share = 0.5;  ///< Resting: share of start/goal orientations, in [0, 1]
+  double uniform_share = 0.05;   ///< Resting: share of uniform orientations, in [0, 1]
+  double settle_time = 1.0;      ///< s, simulated time allowed for a sample to come to rest
+  int pose_attempts = 1000;      ///< pose redraws allowed to remove intersections, then restart
+  std::size_t queue_size = 4;    ///< samples kept ready per thread
 };
 
 /// A generator for random stream `stream` of a run seeded with `seed`: distinct streams are
@@ -50,8 +54,8 @@ std::mt19937_64 makeRng(std::uint64_t seed, std::uint64_t stream);
 Pose uniformPose(const Workspace& workspace, std::mt19937_64& rng);
 
 /// A pose of object `o` for SampleArrangement: centre uniform over the workspace bounds,
-/// orientation drawn as `orientation` says.
-Pose samplePose(const Problem& problem, int o, SampleOrientation orientation, std::mt19937_64& rng);
+/// orientation drawn as params.orientation says.
+Pose samplePose(const Problem& problem, int o, const SamplerParams& params, std::mt19937_64& rng);
 
 /// One round of SampleArrangement with the caller's simulator: draws uniform poses, redraws an
 /// object of each intersecting pair (objects vs objects and obstacles) until none intersect,

@@ -20,6 +20,10 @@ JointPath reversed(JointPath path) {
   return path;
 }
 
+/// m and rad: poses this close, up to the object's symmetry, are the same (an object there needs
+/// no move; trees whose arrangements agree to it are joined).
+constexpr double kSamePose = 1e-9;
+
 }  // namespace
 
 const char* statusName(SastStatus status) {
@@ -53,6 +57,7 @@ std::string profileSummary(const SastProfile& p) {
 
 Sast::Sast(const Problem& problem, SastParams params)
     : problem_(problem),
+      symmetries_(problem.symmetries()),
       params_(std::move(params)),
       sim_(problem_),
       motion_(problem_, params_.motion, params_.seed),
@@ -104,12 +109,15 @@ Sast::ExtendResult Sast::extend(ArrangementTree& tree, int from, const Arrangeme
   for (const int o : order) {
     if (*ptc_) break;
     const std::size_t io = static_cast<std::size_t>(o);
-    // An object already at its target pose needs no move (the paper would add a null move,
-    // which its simplification's third case removes again).
-    if (approxEqual(tree[cur].arrangement[io], target[io], 0.0)) continue;
-    Arrangement next = tree[cur].arrangement;  // α_next <- (α_cur[o_i] <- α'[o_i])
-    next[io] = target[io];
-    const bool connecting = connect_target && approxEqual(next, target, 0.0);
+    // An object already at its target pose (up to its symmetry) needs no move (the paper would
+    // add a null move, which its simplification's third case removes again).
+    if (approxEqual(symmetries_[io], tree[cur].arrangement[io], target[io], kSamePose)) continue;
+    // α_next <- (α_cur[o_i] <- α'[o_i]), α'[o_i] written as the turn of its symmetry nearest to
+    // o's current orientation (a cube turned a quarter about the vertical is where it was, and a
+    // grasp from above stays one).
+    Arrangement next = tree[cur].arrangement;
+    next[io] = turned(target[io], nearestSymmetry(symmetries_[io], next[io], target[io]));
+    const bool connecting = connect_target && approxEqual(symmetries_, next, target, kSamePose);
     const std::optional<JointVector> q_next =  // PrecedingConf(α')
         connecting ? connect_target->tree.precedingConf(connect_target->vertex) : std::nullopt;
 
@@ -119,7 +127,7 @@ Sast::ExtendResult Sast::extend(ArrangementTree& tree, int from, const Arrangeme
     if (connecting) {  // AddEdge(α_cur, α', (q_i, o_i, q'_i)); return α'
       return {ExtendStatus::Reached, cur,
               Connection{&tree, cur, connect_target->vertex, std::move(move.edge),
-                         std::move(move.link)}};
+                         std::move(move.link), std::move(next)}};
     }
     cur = tree.add(std::move(next), cur, std::move(move.edge));  // AddVertex, AddEdge, α_cur
     reportProgress();
@@ -276,6 +284,25 @@ Plan Sast::path(const ArrangementTree& start_tree, const ArrangementTree& goal_t
         {v.edge.object, v.edge.grasp, std::move(transit), reversed(v.edge.transfer)});
     ends.push_back({v.edge.place, v.edge.pick});
   }
+  // Where the trees meet, an object's pose may be the same on both sides only up to its
+  // symmetry S (Connect takes such poses as reached). The goal tree's poses of that object are
+  // written turned by S (the same physical poses) and its grasps by S^-1 (the same TCP poses),
+  // so that the plan's poses run on unbroken. The goal side starts with the connecting step when
+  // it is an edge of the goal tree.
+  const Arrangement& start_side = from_start ? c.next : start_tree[c.target].arrangement;
+  const Arrangement& goal_side = from_start ? goal_tree[c.target].arrangement : c.next;
+  std::vector<Eigen::Matrix3d> turn(start_side.size());
+  for (std::size_t i = 0; i < turn.size(); ++i)
+    turn[i] = nearestSymmetry(symmetries_[i], start_side[i], goal_side[i]);
+  const std::size_t first_goal_step = s.size() - (from_start ? 0 : 1);
+  for (std::size_t k = s.size(); k < plan.arrangements.size(); ++k)
+    for (std::size_t i = 0; i < turn.size(); ++i)
+      plan.arrangements[k][i] = turned(plan.arrangements[k][i], turn[i]);
+  for (std::size_t k = first_goal_step; k < plan.steps.size(); ++k) {
+    Pose inverse = Pose::Identity();
+    inverse.linear() = turn[static_cast<std::size_t>(plan.steps[k].object)].transpose();
+    plan.steps[k].grasp = inverse * plan.steps[k].grasp;
+  }
   return plan;
 }
 
@@ -353,9 +380,10 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
           ompl::base::timedPlannerTerminationCondition(params_.time_limit - (now() - started_)),
           ompl::base::PlannerTerminationCondition(
               [interrupt] { return interrupt != nullptr && interrupt->load(); })));
-  start_tree_ = std::make_unique<ArrangementTree>(problem_.start(), q_start);     // T_a
-  goal_tree_ = std::make_unique<ArrangementTree>(problem_.goal(), std::nullopt);  // T_b
-  if (approxEqual(problem_.start(), problem_.goal(), 0.0)) {
+  start_tree_ = std::make_unique<ArrangementTree>(problem_.start(), q_start, symmetries_);  // T_a
+  goal_tree_ =
+      std::make_unique<ArrangementTree>(problem_.goal(), std::nullopt, symmetries_);  // T_b
+  if (approxEqual(symmetries_, problem_.start(), problem_.goal(), kSamePose)) {
     plan.arrangements = {problem_.start()};
     return finish(SastStatus::Solved, "");
   }

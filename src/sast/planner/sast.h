@@ -136,7 +136,8 @@ class Sast {
     int from = -1;
     int target = -1;
     TreeEdge edge;
-    JointPath link;  ///< empty when α' has no PrecedingConf or motions are not checked
+    JointPath link;    ///< empty when α' has no PrecedingConf or motions are not checked
+    Arrangement next;  ///< α_cur with the edge's object moved: α' up to the objects' symmetries
   };
   /// How Extend ended, as the GrowState of OMPL's RRTConnect.
   enum class ExtendStatus {
@@ -180,6 +181,7 @@ class Sast {
   void reportProgress();
 
   const Problem problem_;
+  const std::vector<Symmetry> symmetries_;  ///< problem_.symmetries()
   SastParams params_;
   Simulator sim_;
   MotionPlanner motion_;

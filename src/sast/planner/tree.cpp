@@ -3,12 +3,14 @@
 
 namespace sast {
 
-ArrangementTree::ArrangementTree(Arrangement root, std::optional<JointVector> root_conf)
-    : root_conf_(std::move(root_conf)) {
+ArrangementTree::ArrangementTree(Arrangement root, std::optional<JointVector> root_conf,
+                                 std::vector<Symmetry> symmetries)
+    : root_conf_(std::move(root_conf)), symmetries_(std::move(symmetries)) {
+  if (symmetries_.empty()) symmetries_.assign(root.size(), Symmetry::None);
   gnat_.setDistanceFunction([this](int a, int b) {
     const Arrangement& x = a < 0 ? *query_ : vertices_[static_cast<std::size_t>(a)].arrangement;
     const Arrangement& y = b < 0 ? *query_ : vertices_[static_cast<std::size_t>(b)].arrangement;
-    return arrangementDistance(x, y);
+    return arrangementDistance(symmetries_, x, y);
   });
   TreeVertex v;
   v.stable_without.assign(root.size(), -1);

@@ -10,6 +10,7 @@
 
 #include "sast/core/joints.h"
 #include "sast/core/pose.h"
+#include "sast/core/symmetry.h"
 
 namespace sast {
 
@@ -34,12 +35,14 @@ struct TreeVertex {
 };
 
 /// An arrangement tree stored as an index-based vector, with OMPL's GNAT over the summed SE(3)
-/// distance (arrangementDistance) for GetNearest.
+/// distance up to each object's symmetry (arrangementDistance) for GetNearest.
 class ArrangementTree {
  public:
   /// A tree holding only `root`; `root_conf` is the robot configuration at the root
   /// (q_start for the start tree, none for the goal tree: no constraint there).
-  ArrangementTree(Arrangement root, std::optional<JointVector> root_conf);
+  /// `symmetries`: each object's (Problem::symmetries()); empty: none.
+  ArrangementTree(Arrangement root, std::optional<JointVector> root_conf,
+                  std::vector<Symmetry> symmetries = {});
   ArrangementTree(const ArrangementTree&) = delete;
   ArrangementTree& operator=(const ArrangementTree&) = delete;
 
@@ -66,6 +69,7 @@ class ArrangementTree {
  private:
   std::vector<TreeVertex> vertices_;
   std::optional<JointVector> root_conf_;
+  std::vector<Symmetry> symmetries_;            ///< each object's, for the distance
   mutable const Arrangement* query_ = nullptr;  ///< the arrangement index -1 stands for
   ompl::NearestNeighborsGNAT<int> gnat_;
 };

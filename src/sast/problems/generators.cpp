@@ -141,9 +141,10 @@ Problem::Data baseProblem(const std::string& family, std::uint64_t seed,
   // Table top at z = 0, x in [0.2, 1.0] (clear of the robot base), y in [-0.5, 0.5].
   d.obstacles.push_back({"table", Shape::box({0.8, 1.0, 0.1}),
                          makePose({0.6, 0.0, -0.05}, Eigen::Matrix3d::Identity())});
+  // Plain cubes: every face looks alike (Symmetry::Cube).
   for (int i = 0; i < kCubes; ++i)
-    d.objects.push_back(
-        {"c" + std::to_string(i), Shape::box(Eigen::Vector3d::Constant(kCube)), kCubeMass});
+    d.objects.push_back({"c" + std::to_string(i), Shape::box(Eigen::Vector3d::Constant(kCube)),
+                         kCubeMass, Symmetry::Cube});
   return d;
 }
 

@@ -111,7 +111,9 @@ class Validator {
                              const char* what) -> Result {
       for (std::size_t i = 0; i < expected.size(); ++i) {
         const Pose& pose = plan_.arrangements[k][i];
-        if (approxEqual(pose, expected[i], p_.pose_tolerance)) continue;
+        // An object that looks the same turned (its symmetry) may show the goal turned.
+        if (approxEqual(problem_.objects()[i].symmetry, pose, expected[i], p_.pose_tolerance))
+          continue;
         ValidationResult r = failure(
             check, fmt::format("arrangement {}: {} is {} from its {} pose", k,
                                name(static_cast<int>(i)), poseOffset(pose, expected[i]), what));
