@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <gtest/gtest.h>
 
-#include "sast/core/error.h"
-#include "sast/core/problem_io.h"
 #include "sast/core/symmetry.h"
 
 namespace sast {
@@ -48,39 +46,6 @@ TEST(Symmetry, TurnsTheObjectMakesTheSamePose) {
               0.1 + M_PI / 2 + 0.1, 1e-9);
   EXPECT_TRUE(approxEqual({Symmetry::Cube}, Arrangement{a}, Arrangement{quarter}, 1e-9));
   EXPECT_FALSE(approxEqual({Symmetry::None}, Arrangement{a}, Arrangement{quarter}, 1e-9));
-}
-
-TEST(Symmetry, ProblemFileKey) {
-  const std::string head = R"(name: s
-robot: {model: panda, start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}
-obstacles: []
-objects:
-)";
-  const std::string tail = R"(
-start: {c0: {xyz: [0.5, 0, 0.025]}}
-goal: {c0: {xyz: [0.5, 0, 0.025]}}
-)";
-  const Problem p = parseProblem(
-      head + "  - {name: c0, shape: box, size: [0.05, 0.05, 0.05], symmetry: cube}" + tail,
-      "s.yaml");
-  EXPECT_EQ(p.objects()[0].symmetry, Symmetry::Cube);
-  EXPECT_EQ(parseProblem(problemToYaml(p), "back.yaml").objects()[0].symmetry, Symmetry::Cube);
-  const auto error = [&](const std::string& object) {
-    try {
-      parseProblem(head + object + tail, "s.yaml");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(error("  - {name: c0, shape: box, size: [0.05, 0.05, 0.05], symmetry: round}")
-                .find("objects[0].symmetry"),
-            std::string::npos);
-  EXPECT_NE(error("  - {name: c0, shape: box, size: [0.05, 0.05, 0.1], symmetry: cube}")
-                .find("three equal sides"),
-            std::string::npos);
-  EXPECT_NE(error("  - {name: c0, shape: sphere, radius: 0.02, symmetry: box}").find("needs a box"),
-            std::string::npos);
 }
 
 }  // namespace

@@ -302,5 +302,39 @@ TEST(ProblemIo, MissingFile) {
   }
 }
 
+// The optional `symmetry` key of an object: read, written back, and checked against its shape.
+TEST(ProblemIo, SymmetryKey) {
+  const std::string head = R"(name: s
+robot: {model: panda, start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}
+obstacles: []
+objects:
+)";
+  const std::string tail = R"(
+start: {c0: {xyz: [0.5, 0, 0.025]}}
+goal: {c0: {xyz: [0.5, 0, 0.025]}}
+)";
+  const Problem p = parseProblem(
+      head + "  - {name: c0, shape: box, size: [0.05, 0.05, 0.05], symmetry: cube}" + tail,
+      "s.yaml");
+  EXPECT_EQ(p.objects()[0].symmetry, Symmetry::Cube);
+  EXPECT_EQ(parseProblem(problemToYaml(p), "back.yaml").objects()[0].symmetry, Symmetry::Cube);
+  const auto error = [&](const std::string& object) {
+    try {
+      parseProblem(head + object + tail, "s.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("  - {name: c0, shape: box, size: [0.05, 0.05, 0.05], symmetry: round}")
+                .find("objects[0].symmetry"),
+            std::string::npos);
+  EXPECT_NE(error("  - {name: c0, shape: box, size: [0.05, 0.05, 0.1], symmetry: cube}")
+                .find("three equal sides"),
+            std::string::npos);
+  EXPECT_NE(error("  - {name: c0, shape: sphere, radius: 0.02, symmetry: box}").find("needs a box"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace sast
