@@ -35,7 +35,9 @@ void addGenerate(CLI::App& app, int& status) {
   CLI::App* cmd = app.add_subcommand(
       "generate",
       "Write a randomised problem of a family (the paper's Fig. 4, or ordinary objects) as YAML");
-  cmd->add_option("family", opts->family, "reverse, transform, rotate or plank")->required();
+  std::string families;
+  for (const std::string& f : problemFamilies()) families += (families.empty() ? "" : ", ") + f;
+  cmd->add_option("family", opts->family, "one of " + families)->required();
   cmd->add_option("--seed", opts->seed, "random seed; the same seed gives the same file")
       ->capture_default_str()
       ->check(CLI::Validator(seedError, "UINT"));

@@ -62,6 +62,27 @@ TEST(Sast, LaysAPlankOnTheTableWithTheCubesOnIt) {
   expectValidPlan(problem, result.plan);
 }
 
+// Three cans stacked on each other, rebuilt in reverse order: cans rest on cans (the simulator's
+// cylinders, docs/simulator.md), and are picked from their top and side.
+TEST(Sast, ReversesATowerOfCans) {
+  const Problem problem = generate("cans", 1);
+  Sast planner(problem, testParams(1, 300));
+  const SastResult result = planner.solve();
+  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
+  EXPECT_GE(result.plan.steps.size(), 6u);  // the fewest moves that reverse three objects
+  expectValidPlan(problem, result.plan);
+}
+
+// A 2 cm tray carrying a can carrying a cube, moved with its load: unload, move, reload.
+TEST(Sast, MovesATrayCarryingACanCarryingACube) {
+  const Problem problem = generate("tray", 1);
+  Sast planner(problem, testParams(1, 300));
+  const SastResult result = planner.solve();
+  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
+  EXPECT_GE(result.plan.steps.size(), 5u);  // cube, can, tray, can, cube
+  expectValidPlan(problem, result.plan);
+}
+
 // The goal shows the box on another face than the start: the resting-pose sampler reaches it.
 TEST(Sast, StandsALyingBoxUp) {
   const Problem problem = loadProblem(kData + "standup.yaml");

@@ -222,14 +222,24 @@ void addBumps(Problem::Data& d, PortableRng& rng) {
   }
 }
 
-// Ordinary objects (docs/problems.md): a plank.
+// Ordinary objects (docs/problems.md): a plank, cans, a tray.
 const Eigen::Vector3d kPlank{0.05, 0.16, 0.03};  // lying flat, its long side along y
 constexpr double kPlankMass = 0.15;
+constexpr double kCanRadius = 0.03;
+constexpr double kCanHeight = 0.08;
+constexpr double kCanMass = 0.15;
+const Eigen::Vector3d kTray{0.07, 0.20, 0.02};  // its short side (across the fingers) along x
+constexpr double kTrayMass = 0.2;
+constexpr double kTrayShift = 0.12;  // along y, towards y = 0
 
 Pose at(double x, double y, double z) { return makePose({x, y, z}, Eigen::Matrix3d::Identity()); }
 
 Object cube(const std::string& name) {
   return {name, Shape::box(Eigen::Vector3d::Constant(kCube)), kCubeMass};
+}
+
+Object can(const std::string& name) {
+  return {name, Shape::cylinder(kCanRadius, kCanHeight), kCanMass};
 }
 
 /// The table, robot and workspace of every family around a random centre (drawn first, into
@@ -246,7 +256,8 @@ Problem::Data ordinaryProblem(const std::string& family, std::uint64_t seed,
 }  // namespace
 
 const std::vector<std::string>& problemFamilies() {
-  static const std::vector<std::string> families{"reverse", "transform", "rotate", "plank"};
+  static const std::vector<std::string> families{"reverse", "transform", "rotate",
+                                                 "plank",   "cans",      "tray"};
   return families;
 }
 
@@ -297,13 +308,39 @@ Problem generatePlank(std::uint64_t seed) {
   return Problem(std::move(d));
 }
 
+Problem generateCans(std::uint64_t seed) {
+  Eigen::Vector2d c;
+  Problem::Data d = ordinaryProblem("cans", seed, {can("can0"), can("can1"), can("can2")}, c);
+  const auto level = [&](int k) { return at(c.x(), c.y(), (k + 0.5) * kCanHeight); };
+  d.start = {level(0), level(1), level(2)};
+  d.goal = {level(2), level(1), level(0)};
+  return Problem(std::move(d));
+}
+
+Problem generateTray(std::uint64_t seed) {
+  Eigen::Vector2d c;
+  Problem::Data d = ordinaryProblem(
+      "tray", seed, {{"tray", Shape::box(kTray), kTrayMass}, can("can"), cube("cube")}, c);
+  const auto carried = [&](double y) {
+    return Arrangement{at(c.x(), y, kTray.z() / 2), at(c.x(), y, kTray.z() + kCanHeight / 2),
+                       at(c.x(), y, kTray.z() + kCanHeight + kCube / 2)};
+  };
+  d.start = carried(c.y());
+  d.goal = carried(c.y() + (c.y() > 0 ? -kTrayShift : kTrayShift));
+  return Problem(std::move(d));
+}
+
 Problem generate(const std::string& family, std::uint64_t seed) {
   if (family == "reverse") return generateReverse(seed);
   if (family == "transform") return generateTransform(seed);
   if (family == "rotate") return generateRotate(seed);
   if (family == "plank") return generatePlank(seed);
-  throw InputError("family '" + family +
-                   "': unknown problem family (expected reverse, transform, rotate or plank)");
+  if (family == "cans") return generateCans(seed);
+  if (family == "tray") return generateTray(seed);
+  std::string expected;
+  for (const std::string& f : problemFamilies()) expected += (expected.empty() ? "" : ", ") + f;
+  throw InputError("family '" + family + "': unknown problem family (expected one of " + expected +
+                   ")");
 }
 
 }  // namespace sast

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The benchmark problem families of the paper's Fig. 4 (Reverse, Transform, Rotate) and of
-// ordinary objects (a plank), generated from a seed. Layouts, ranges and which cube
+// ordinary objects (a plank, cans, a tray), generated from a seed. Layouts, ranges and which cube
 // goes where: docs/problems.md.
 #pragma once
 
@@ -13,7 +13,7 @@
 namespace sast {
 
 /// The family names generate() accepts: the paper's "reverse", "transform", "rotate", and
-/// "plank" (ordinary objects).
+/// "plank", "cans", "tray" (ordinary objects).
 const std::vector<std::string>& problemFamilies();
 
 /// Reverse: a stack of 6 cubes (c0 bottom .. c5 top) re-stacked in reverse order on the same
@@ -33,6 +33,12 @@ Problem generateRotate(std::uint64_t seed);
 /// nearer the robot, the cubes on its ends.
 Problem generatePlank(std::uint64_t seed);
 
+/// Cans: a tower of three cans (r 3 cm, 8 cm tall; can0 at the bottom) rebuilt in reverse order
+/// on the same spot.
+Problem generateCans(std::uint64_t seed);
+/// Tray: a 7 x 20 x 2 cm tray carrying a can carrying a cube, moved 12 cm along y (towards the
+/// table's middle) with its load on it.
+Problem generateTray(std::uint64_t seed);
 /// The problem of `family` (one of problemFamilies()) for `seed`, named "FAMILY-seedN". The same
 /// family and seed give the same problem (and problemToYaml() text) on every platform with IEEE
 /// doubles. Throws InputError for an unknown family.
