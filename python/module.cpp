@@ -149,8 +149,9 @@ void bindPlanner(py::module_& m) {
                                "How SampleArrangement draws object orientations.")
       .value("Uniform", SampleOrientation::Uniform,
              "the paper's: uniform over SO(3) (`--uniform-orientations`)")
-      .value("Upright", SampleOrientation::Upright,
-             "as in the start or goal, turned about the vertical (the default)");
+      .value("Resting", SampleOrientation::Resting,
+             "resting poses (start/goal ones preferred, a share uniform), turned about the "
+             "vertical (the default)");
 
   py::enum_<CollisionModel>(m, "CollisionModel",
                             "The geometry of the motion planner's state checks.")
@@ -187,6 +188,10 @@ void bindPlanner(py::module_& m) {
       .field("threads", &SamplerParams::threads, "sampling threads (`--threads`)")
       .field("orientation", &SamplerParams::orientation,
              "object orientations drawn (`--uniform-orientations`: Uniform)")
+      .field("reference_share", &SamplerParams::reference_share,
+             "Resting: share of start/goal orientations, in [0, 1]")
+      .field("uniform_share", &SamplerParams::uniform_share,
+             "Resting: share of uniform orientations, in [0, 1]")
       .field("settle_time", &SamplerParams::settle_time,
              "s, simulated time allowed for a sample to come to rest")
       .field("pose_attempts", &SamplerParams::pose_attempts,

@@ -70,7 +70,7 @@ def test_parameters_are_the_structs_fields():
     assert params.seed == 7
     assert params.time_limit == 20
     assert params.sampler.threads == 2
-    assert params.sampler.orientation == sast.SampleOrientation.Upright
+    assert params.sampler.orientation == sast.SampleOrientation.Resting
     assert params.motion.transit_timeout == 2.5
     assert params.motion.transfer_timeout == 1.0  # the library's default
     assert params.motion.collision_model == sast.CollisionModel.Capsules
