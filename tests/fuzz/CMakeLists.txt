@@ -5,6 +5,7 @@
 set(SAST_SRC ${PROJECT_SOURCE_DIR}/src/sast)
 add_library(sast_fuzz_loaders STATIC
   ${SAST_SRC}/core/error.cpp ${SAST_SRC}/core/pose.cpp ${SAST_SRC}/core/problem.cpp
+  ${SAST_SRC}/core/symmetry.cpp
   ${SAST_SRC}/io/problem_io.cpp ${SAST_SRC}/io/file_io.cpp ${SAST_SRC}/io/plan_io.cpp)
 target_include_directories(sast_fuzz_loaders PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sast_fuzz_loaders PUBLIC Eigen3::Eigen PRIVATE yaml-cpp
