@@ -35,9 +35,7 @@ void addGenerate(CLI::App& app, int& status) {
   CLI::App* cmd = app.add_subcommand(
       "generate",
       "Write a randomised problem of a family (the paper's Fig. 4, or ordinary objects) as YAML");
-  std::string families;
-  for (const std::string& f : problemFamilies()) families += (families.empty() ? "" : ", ") + f;
-  cmd->add_option("family", opts->family, "one of " + families)->required();
+  cmd->add_option("family", opts->family, "one of " + problemFamilyList())->required();
   cmd->add_option("--seed", opts->seed, "random seed; the same seed gives the same file")
       ->capture_default_str()
       ->check(CLI::Validator(seedError, "UINT"));

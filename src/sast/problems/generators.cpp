@@ -261,6 +261,12 @@ const std::vector<std::string>& problemFamilies() {
   return families;
 }
 
+std::string problemFamilyList() {
+  std::string list;
+  for (const std::string& f : problemFamilies()) list += (list.empty() ? "" : ", ") + f;
+  return list;
+}
+
 Problem generateReverse(std::uint64_t seed) {
   PortableRng rng(seed);
   const Eigen::Vector2d centre = randomCentre(rng);
@@ -337,10 +343,8 @@ Problem generate(const std::string& family, std::uint64_t seed) {
   if (family == "plank") return generatePlank(seed);
   if (family == "cans") return generateCans(seed);
   if (family == "tray") return generateTray(seed);
-  std::string expected;
-  for (const std::string& f : problemFamilies()) expected += (expected.empty() ? "" : ", ") + f;
-  throw InputError("family '" + family + "': unknown problem family (expected one of " + expected +
-                   ")");
+  throw InputError("family '" + family + "': unknown problem family (expected one of " +
+                   problemFamilyList() + ")");
 }
 
 }  // namespace sast

@@ -15,6 +15,8 @@ namespace sast {
 /// The family names generate() accepts: the paper's "reverse", "transform", "rotate", and
 /// "plank", "cans", "tray" (ordinary objects).
 const std::vector<std::string>& problemFamilies();
+/// problemFamilies() as one line, separated by ", " (for help texts and error messages).
+std::string problemFamilyList();
 
 /// Reverse: a stack of 6 cubes (c0 bottom .. c5 top) re-stacked in reverse order on the same
 /// base; the stack's x, y is random per seed.
