@@ -11,31 +11,14 @@
 #include <random>
 
 #include "sast/robot/robot.h"
+#include "support/test_arms.h"
 
 namespace sast {
 namespace {
 
-const std::string kData = SAST_TEST_DATA;
-
 RobotSpec builtinPanda() {
   RobotSpec spec;
   spec.model = "panda";
-  return spec;
-}
-
-RobotSpec pandaLike() {
-  RobotSpec spec;
-  spec.urdf = kData + "/panda_like_description/urdf/panda_like.urdf";
-  for (int i = 1; i <= 7; ++i) spec.arm_joints.push_back("panda_joint" + std::to_string(i));
-  spec.tcp_link = "panda_grasptarget";
-  return spec;
-}
-
-RobotSpec arm6Mesh() {
-  RobotSpec spec;
-  spec.urdf = kData + "/arm6_description/urdf/arm6_mesh.urdf";
-  spec.arm_joints = {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
-  spec.tcp_link = "tcp";
   return spec;
 }
 
@@ -73,11 +56,13 @@ void solve(benchmark::State& state, const RobotSpec& spec, const RobotParams& pa
 }
 
 void BuiltinPanda(benchmark::State& s) { solve(s, builtinPanda(), {}); }
-void UrdfPandaClosedForm(benchmark::State& s) { solve(s, pandaLike(), {}); }
-void UrdfPandaGeneric(benchmark::State& s) { solve(s, pandaLike(), generic()); }
-void UrdfPandaGenericNoSeeds(benchmark::State& s) { solve(s, pandaLike(), generic(0)); }
-void UrdfPandaGenericNoSeedsNoStall(benchmark::State& s) { solve(s, pandaLike(), generic(0, 0)); }
-void Arm6Generic(benchmark::State& s) { solve(s, arm6Mesh(), {}); }
+void UrdfPandaClosedForm(benchmark::State& s) { solve(s, test::pandaLikeSpec(), {}); }
+void UrdfPandaGeneric(benchmark::State& s) { solve(s, test::pandaLikeSpec(), generic()); }
+void UrdfPandaGenericNoSeeds(benchmark::State& s) { solve(s, test::pandaLikeSpec(), generic(0)); }
+void UrdfPandaGenericNoSeedsNoStall(benchmark::State& s) {
+  solve(s, test::pandaLikeSpec(), generic(0, 0));
+}
+void Arm6Generic(benchmark::State& s) { solve(s, test::arm6MeshSpec(), {}); }
 
 BENCHMARK(BuiltinPanda)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(UrdfPandaClosedForm)->Arg(1)->Arg(8)->Unit(benchmark::kMicrosecond);

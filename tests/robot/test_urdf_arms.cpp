@@ -13,38 +13,13 @@
 #include "sast/core/error.h"
 #include "sast/io/problem_io.h"
 #include "sast/robot/robot.h"
+#include "support/test_arms.h"
 
 namespace sast {
 namespace {
 
 namespace fs = std::filesystem;
 const std::string kData = SAST_TEST_DATA;
-
-RobotSpec pandaLike() {
-  RobotSpec spec;
-  spec.urdf = kData + "/panda_like_description/urdf/panda_like.urdf";
-  for (int i = 1; i <= 7; ++i) spec.arm_joints.push_back("panda_joint" + std::to_string(i));
-  spec.tcp_link = "panda_grasptarget";
-  spec.srdf = kData + "/panda_like_description/srdf/panda_like.srdf";
-  return spec;
-}
-
-RobotSpec arm6Mesh() {
-  RobotSpec spec;
-  spec.urdf = kData + "/arm6_description/urdf/arm6_mesh.urdf";
-  spec.arm_joints = {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
-  spec.tcp_link = "tcp";
-  return spec;
-}
-
-std::string loadError(const RobotSpec& spec) {
-  try {
-    Robot robot(spec);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 JointVector randomIn(const Robot& robot, std::mt19937_64& rng) {
   JointVector q(robot.dof());
@@ -55,7 +30,7 @@ JointVector randomIn(const Robot& robot, std::mt19937_64& rng) {
 }
 
 TEST(UrdfArms, PandaLikeIsTheBuiltInPandaKinematically) {
-  Robot urdf(pandaLike());
+  Robot urdf(test::pandaLikeSpec());
   RobotSpec builtin_spec;
   builtin_spec.model = "panda";
   Robot builtin(builtin_spec);
@@ -73,7 +48,7 @@ TEST(UrdfArms, PandaLikeIsTheBuiltInPandaKinematically) {
 
 TEST(UrdfArms, PackageUrisResolveAsRosUsersExpect) {
   // Walking up from the URDF: the folder named after the package (it has a package.xml too).
-  EXPECT_EQ(loadError(pandaLike()), "");
+  EXPECT_EQ(test::robotLoadError(test::pandaLikeSpec()), "");
   // robot.packages: a copy of the package under another name, given explicitly.
   const fs::path tmp = fs::temp_directory_path() / "sast_test_packages";
   fs::remove_all(tmp);
@@ -83,29 +58,29 @@ TEST(UrdfArms, PackageUrisResolveAsRosUsersExpect) {
   fs::copy(kData + "/arm6_description/meshes", tmp / "elsewhere" / "meshes",
            fs::copy_options::recursive);
   fs::copy_file(kData + "/arm6_description/urdf/arm6_mesh.urdf", tmp / "urdf" / "arm6_mesh.urdf");
-  RobotSpec moved = arm6Mesh();
+  RobotSpec moved = test::arm6MeshSpec();
   moved.urdf = (tmp / "urdf" / "arm6_mesh.urdf").string();
-  const std::string missing = loadError(moved);
+  const std::string missing = test::robotLoadError(moved);
   EXPECT_NE(missing.find("'package://arm6_description/meshes/base.stl'"), std::string::npos)
       << missing;
   EXPECT_EQ(missing.find('\n'), std::string::npos) << missing;
   moved.packages["arm6_description"] = (tmp / "elsewhere").string();
-  EXPECT_EQ(loadError(moved), "");
+  EXPECT_EQ(test::robotLoadError(moved), "");
   // The problem file's folder: a subfolder named after the package.
   moved.packages.clear();
   fs::rename(tmp / "elsewhere", tmp / "problems" / "arm6_description");
   moved.problem_dir = (tmp / "problems").string();
-  EXPECT_EQ(loadError(moved), "");
+  EXPECT_EQ(test::robotLoadError(moved), "");
   // A package that exists but lacks the file: the URI and the path looked for.
   fs::remove(tmp / "problems" / "arm6_description" / "meshes" / "hand.stl");
-  const std::string no_file = loadError(moved);
+  const std::string no_file = test::robotLoadError(moved);
   EXPECT_NE(no_file.find("package://arm6_description/meshes/hand.stl"), std::string::npos)
       << no_file;
   fs::remove_all(tmp);
 }
 
 TEST(UrdfArms, FingersFoundBelowTheHandOpenAndCloseWithTheirMimic) {
-  Robot robot(pandaLike());
+  Robot robot(test::pandaLikeSpec());
   EXPECT_EQ(robot.fingerJoints(),
             (std::vector<std::string>{"panda_finger_joint1", "panda_finger_joint2"}));
   EXPECT_NEAR(robot.gripper().max_opening, 0.08, 1e-12);  // 2 x 0.04 from the limits
@@ -135,7 +110,7 @@ TEST(UrdfArms, FingersFoundBelowTheHandOpenAndCloseWithTheirMimic) {
 }
 
 TEST(UrdfArms, NamedFingersAndTheirErrors) {
-  RobotSpec spec = arm6Mesh();
+  RobotSpec spec = test::arm6MeshSpec();
   spec.fingers = {"left_finger_joint"};
   Robot robot(spec);
   EXPECT_EQ(robot.fingerJoints(),
@@ -144,13 +119,15 @@ TEST(UrdfArms, NamedFingersAndTheirErrors) {
   spec.gripper = GripperSpec{0.05, 0.02};  // given: used as it is
   EXPECT_NEAR(Robot(spec).gripper().max_opening, 0.05, 1e-12);
   spec.fingers = {"elbow"};
-  EXPECT_NE(loadError(spec).find("robot.fingers[0]"), std::string::npos) << loadError(spec);
+  EXPECT_NE(test::robotLoadError(spec).find("robot.fingers[0]"), std::string::npos)
+      << test::robotLoadError(spec);
   spec.fingers = {"thumb"};
-  EXPECT_NE(loadError(spec).find("thumb"), std::string::npos) << loadError(spec);
+  EXPECT_NE(test::robotLoadError(spec).find("thumb"), std::string::npos)
+      << test::robotLoadError(spec);
 }
 
 TEST(UrdfArms, SrdfPairsAreNeverColliding) {
-  Robot robot(pandaLike());
+  Robot robot(test::pandaLikeSpec());
   const auto pairs = robot.neverCollidingPairs();
   ASSERT_EQ(pairs.size(), 1u);
   EXPECT_EQ(pairs[0].first->getName(), "panda_link1");
@@ -159,9 +136,9 @@ TEST(UrdfArms, SrdfPairsAreNeverColliding) {
   const fs::path bad = fs::temp_directory_path() / "sast_test_bad.srdf";
   std::ofstream(bad) << "<robot name='x'>\n<disable_collisions link1='panda_link1' "
                         "link2='panda_link9' reason='Never'/>\n</robot>\n";
-  RobotSpec spec = pandaLike();
+  RobotSpec spec = test::pandaLikeSpec();
   spec.srdf = bad.string();
-  const std::string error = loadError(spec);
+  const std::string error = test::robotLoadError(spec);
   EXPECT_NE(error.find("robot.srdf"), std::string::npos) << error;
   EXPECT_NE(error.find("line 2"), std::string::npos) << error;
   EXPECT_NE(error.find("panda_link9"), std::string::npos) << error;
@@ -169,7 +146,7 @@ TEST(UrdfArms, SrdfPairsAreNeverColliding) {
 }
 
 TEST(UrdfArms, ClosedFormIkOfThePandaLikeArm) {
-  Robot robot(pandaLike());
+  Robot robot(test::pandaLikeSpec());
   std::mt19937_64 rng(11);
   const int trials = 100;
   EXPECT_GE(ikRoundTrip(robot, rng, trials, 8), trials * 95 / 100);
@@ -178,8 +155,8 @@ TEST(UrdfArms, ClosedFormIkOfThePandaLikeArm) {
 TEST(UrdfArms, GenericIkOnSevenAndSixJoints) {
   RobotParams numeric;
   numeric.closed_form_ik = false;
-  Robot seven(pandaLike(), numeric);
-  Robot six(arm6Mesh());
+  Robot seven(test::pandaLikeSpec(), numeric);
+  Robot six(test::arm6MeshSpec());
   std::mt19937_64 rng(12);
   const int trials = 40;
   EXPECT_GE(ikRoundTrip(seven, rng, trials, 2), trials * 85 / 100);

@@ -11,21 +11,12 @@
 #include "ik_round_trip.h"
 #include "sast/core/error.h"
 #include "sast/robot/robot.h"
+#include "support/test_arms.h"
 
 namespace sast {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// The message of the InputError that building a robot from `spec` throws ("" if none).
-std::string loadError(const RobotSpec& spec) {
-  try {
-    Robot robot(spec);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(UrdfRobot, LoadsJointsLimitsAndGeometry) {
   Robot robot(arm6());
@@ -104,25 +95,28 @@ TEST(UrdfRobot, CopiesOwnIndependentSkeletons) {
 TEST(UrdfRobot, BadInputIsAnInputErrorNamingTheProblem) {
   RobotSpec missing = arm6();
   missing.urdf = std::string(SAST_TEST_DATA) + "/no_such_arm.urdf";
-  EXPECT_NE(loadError(missing).find("no_such_arm.urdf"), std::string::npos) << loadError(missing);
+  EXPECT_NE(test::robotLoadError(missing).find("no_such_arm.urdf"), std::string::npos)
+      << test::robotLoadError(missing);
 
   RobotSpec joint = arm6();
   joint.arm_joints[1] = "shoulder_tilt";
-  const std::string joint_error = loadError(joint);
+  const std::string joint_error = test::robotLoadError(joint);
   EXPECT_NE(joint_error.find("arm_joints[1]"), std::string::npos) << joint_error;
   EXPECT_NE(joint_error.find("shoulder_tilt"), std::string::npos) << joint_error;
 
   RobotSpec fixed = arm6();
   fixed.arm_joints[5] = "tool_joint";
-  EXPECT_NE(loadError(fixed).find("tool_joint"), std::string::npos) << loadError(fixed);
+  EXPECT_NE(test::robotLoadError(fixed).find("tool_joint"), std::string::npos)
+      << test::robotLoadError(fixed);
 
   RobotSpec twice = arm6();
   twice.arm_joints[5] = "elbow";
-  EXPECT_NE(loadError(twice).find("twice"), std::string::npos) << loadError(twice);
+  EXPECT_NE(test::robotLoadError(twice).find("twice"), std::string::npos)
+      << test::robotLoadError(twice);
 
   RobotSpec link = arm6();
   link.tcp_link = "flange";
-  const std::string link_error = loadError(link);
+  const std::string link_error = test::robotLoadError(link);
   EXPECT_NE(link_error.find("tcp_link"), std::string::npos) << link_error;
   EXPECT_NE(link_error.find("flange"), std::string::npos) << link_error;
 
@@ -130,12 +124,12 @@ TEST(UrdfRobot, BadInputIsAnInputErrorNamingTheProblem) {
   std::ofstream(garbage) << "<robot name='x'><link name='a'></robot";
   RobotSpec malformed = arm6();
   malformed.urdf = garbage.string();
-  EXPECT_NE(loadError(malformed).find("sast_test_garbage.urdf"), std::string::npos);
+  EXPECT_NE(test::robotLoadError(malformed).find("sast_test_garbage.urdf"), std::string::npos);
   std::filesystem::remove(garbage);
 
   RobotSpec model;
   model.model = "ur5";
-  EXPECT_NE(loadError(model).find("ur5"), std::string::npos);
+  EXPECT_NE(test::robotLoadError(model).find("ur5"), std::string::npos);
 }
 
 }  // namespace
