@@ -2,6 +2,7 @@
 // The validator's collision scene: which robot pairs it exempts, and that it exempts no more.
 #include <gtest/gtest.h>
 
+#include <dart/collision/CollisionDetector.hpp>
 #include <dart/collision/CollisionGroup.hpp>
 #include <dart/collision/CollisionResult.hpp>
 #include <dart/dynamics/BodyNode.hpp>
@@ -11,6 +12,7 @@
 #include <dart/dynamics/Skeleton.hpp>
 
 #include "sast/io/problem_io.h"
+#include "sast/sim/simulator.h"
 #include "sast/validate/scene.h"
 
 namespace sast {
@@ -31,7 +33,7 @@ JointVector config(double q2, double q4) {
 /// with `frame` when given: the raw geometry, without the scene's rules.
 bool rawCollision(const Robot& robot, const JointVector& q, std::vector<std::string> bodies,
                   dart::dynamics::SimpleFrame* frame = nullptr) {
-  auto detector = makeDetector();
+  auto detector = makeCollisionDetector(CollisionBackend::Fcl);
   auto skel = fclRobotCopy(robot);
   std::vector<std::size_t> dofs;
   for (const std::string& name : robot.jointNames())

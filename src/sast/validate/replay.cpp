@@ -28,18 +28,6 @@ namespace {
 namespace dc = dart::collision;
 namespace dd = dart::dynamics;
 
-/// The largest distance any corner of `shape`'s bounding box has between poses a and b.
-double displacement(const Shape& shape, const Pose& a, const Pose& b) {
-  const Eigen::Vector3d h = shape.halfExtents();
-  double d = 0;
-  for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d corner(c & 1 ? h.x() : -h.x(), c & 2 ? h.y() : -h.y(),
-                                 c & 4 ? h.z() : -h.z());
-    d = std::max(d, (a * corner - b * corner).norm());
-  }
-  return d;
-}
-
 /// Contacts between two bodies that the solver cannot move (robot links and the held object,
 /// driven kinematically, and the fixed obstacles) carry no information: skip them. The rest is
 /// DART's default filter.
@@ -185,9 +173,8 @@ class Replay {
     ++steps_;
     for (std::size_t i = 0; i < objects_.size(); ++i) {
       if (static_cast<int>(i) == held_) continue;
-      const double d =
-          displacement(problem_.objects()[i].shape,
-                       objects_[i]->getChildBodyNode()->getWorldTransform(), reference_[i]);
+      const double d = objectDisplacement(problem_.objects()[i].shape, reference_[i],
+                                          objects_[i]->getChildBodyNode()->getWorldTransform());
       if (d <= p_.execution_tolerance) continue;
       ValidationResult r;
       r.valid = false;

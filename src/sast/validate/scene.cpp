@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sast/validate/scene.h"
 
+#include <dart/collision/CollisionDetector.hpp>
 #include <dart/collision/CollisionFilter.hpp>
 #include <dart/collision/CollisionGroup.hpp>
 #include <dart/collision/CollisionObject.hpp>
 #include <dart/collision/CollisionResult.hpp>
-#include <dart/collision/fcl/FCLCollisionDetector.hpp>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/BoxShape.hpp>
 #include <dart/dynamics/CapsuleShape.hpp>
@@ -20,7 +20,7 @@
 #include <set>
 #include <unordered_map>
 
-#include "sast/core/quiet.h"
+#include "sast/sim/simulator.h"
 
 namespace sast {
 
@@ -41,15 +41,6 @@ dd::ShapePtr dartShape(const Shape& shape, double shrink) {
                                                  less(shape.length, 2 * shrink));
   }
   return nullptr;
-}
-
-std::shared_ptr<dc::FCLCollisionDetector> makeDetector() {
-  auto detector = dc::FCLCollisionDetector::create();
-  // DART warns on stderr that FCL's primitives are incomplete; those the validator uses (box,
-  // sphere, cylinder, mesh) are not, so the warning is kept off the user's terminal.
-  withCerrMuted([&] { detector->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE); });
-  detector->setContactPointComputationMethod(dc::FCLCollisionDetector::DART);
-  return detector;
 }
 
 dd::SkeletonPtr fclRobotCopy(const Robot& robot) {
@@ -106,7 +97,8 @@ struct ValidationScene::Impl {
   std::vector<Shape> shapes;      ///< of the objects
   dd::BodyNode* tcp_body = nullptr;
   Pose tcp_offset = Pose::Identity();
-  std::shared_ptr<dc::FCLCollisionDetector> detector = makeDetector();
+  // FCL with primitive shapes and DART's contact points, as the simulator's Fcl backend.
+  dc::CollisionDetectorPtr detector = makeCollisionDetector(CollisionBackend::Fcl);
   std::unique_ptr<dc::CollisionGroup> group;
   std::vector<std::shared_ptr<dd::SimpleFrame>> frames;  // keeps obstacle and object frames alive
   std::vector<dd::SimpleFrame*> object_frames, held_frames;

@@ -3,7 +3,6 @@
 // validate module.
 #pragma once
 
-#include <dart/collision/fcl/FCLCollisionDetector.hpp>
 #include <dart/dynamics/SmartPointer.hpp>
 #include <memory>
 #include <optional>
@@ -18,10 +17,6 @@ namespace sast {
 /// `shape` as a DART shape, every extent reduced by 2 * `shrink` (radii by `shrink`) but never
 /// below half of it.
 dart::dynamics::ShapePtr dartShape(const Shape& shape, double shrink = 0);
-
-/// The collision detector of the validator's worlds: FCL with primitive shapes and DART's
-/// contact points.
-std::shared_ptr<dart::collision::FCLCollisionDetector> makeDetector();
 
 /// A copy of `robot`'s skeleton for FCL, which has no capsules: each capsule becomes the cylinder
 /// and the two spheres it is made of. Every collision shape gets a DynamicsAspect.
