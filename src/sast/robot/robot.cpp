@@ -183,7 +183,6 @@ Robot::Robot(const RobotSpec& spec, RobotParams params) : spec_(spec), params_(p
   }
   warmShapes(skel_);
   bindSkeleton();
-  measureHand();
   // DART's BodyNodeCollisionFilter skips a skeleton's own pairs unless this is on.
   skel_->enableSelfCollisionCheck();
   joint_names_ = spec_.arm_joints;
@@ -208,6 +207,7 @@ Robot::Robot(const RobotSpec& spec, RobotParams params) : spec_(spec), params_(p
     if (!panda_chain_) makeSeedTable();
   }
   findHand();
+  measureHand();
   setFingerOpening(gripper_.max_opening);
 }
 
@@ -258,22 +258,9 @@ void Robot::bindSkeleton() {
 }
 
 void Robot::measureHand() {
-  // The hand: tcpBody() and the bodies joined to it by joints that are not arm joints.
-  std::vector<const dart::dynamics::Joint*> arm;
-  for (const auto& name : spec_.arm_joints) arm.push_back(skel_->getJoint(name));
-  const auto planned = [&](const dart::dynamics::Joint* j) {
-    return std::find(arm.begin(), arm.end(), j) != arm.end();
-  };
-  std::vector<dart::dynamics::BodyNode*> hand{tcp_body_};
-  for (auto* b = tcp_body_; b->getParentBodyNode() && !planned(b->getParentJoint());)
-    hand.push_back(b = b->getParentBodyNode());
-  for (std::size_t k = 0; k < hand.size(); ++k)  // and their children, breadth first
-    for (std::size_t c = 0; c < hand[k]->getNumChildBodyNodes(); ++c) {
-      auto* child = hand[k]->getChildBodyNode(c);
-      if (!planned(child->getParentJoint()) &&
-          std::find(hand.begin(), hand.end(), child) == hand.end())
-        hand.push_back(child);
-    }
+  // The hand as findHand() found it, its fingers where they are (open: see the constructor).
+  std::vector<const dart::dynamics::BodyNode*> hand;
+  for (const std::string& name : hand_bodies_) hand.push_back(skel_->getBodyNode(name));
   const Pose tcp_inverse = (tcp_body_->getWorldTransform() * tcp_offset_).inverse();
   hand_corners_.clear();
   tip_reach_ = finger_half_width_ = 0.0;
