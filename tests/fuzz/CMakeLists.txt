@@ -1,14 +1,20 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets of the two loaders (clang only; scripts/fuzz builds and runs them). They are
-# built from the loaders' own sources, which need neither DART nor OMPL, so that a fuzz build
-# compiles a handful of files instead of the whole library.
+# built from the sources of the modules core and io (taken from those targets, so that a file
+# added there is fuzzed too), without io's HTML replay, the one part of them that needs DART:
+# a fuzz build compiles a handful of files instead of the whole library.
 set(SAST_SRC ${PROJECT_SOURCE_DIR}/src/sast)
-add_library(sast_fuzz_loaders STATIC
-  ${SAST_SRC}/core/error.cpp ${SAST_SRC}/core/pose.cpp ${SAST_SRC}/core/problem.cpp
-  ${SAST_SRC}/core/symmetry.cpp
-  ${SAST_SRC}/io/problem_io.cpp ${SAST_SRC}/io/file_io.cpp ${SAST_SRC}/io/plan_io.cpp)
+get_target_property(fuzz_core_sources sast_core SOURCES)
+list(TRANSFORM fuzz_core_sources PREPEND ${SAST_SRC}/core/)
+get_target_property(fuzz_io_sources sast_io SOURCES)
+list(FILTER fuzz_io_sources EXCLUDE REGEX "html_view|viewer_bundle")
+list(TRANSFORM fuzz_io_sources PREPEND ${SAST_SRC}/io/)
+add_library(sast_fuzz_loaders STATIC ${fuzz_core_sources} ${fuzz_io_sources})
 target_include_directories(sast_fuzz_loaders PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(sast_fuzz_loaders PUBLIC Eigen3::Eigen PRIVATE yaml-cpp
+# What the modules define for their users (SAST_VERSION).
+target_compile_definitions(sast_fuzz_loaders PUBLIC
+  $<TARGET_PROPERTY:sast_core,INTERFACE_COMPILE_DEFINITIONS>)
+target_link_libraries(sast_fuzz_loaders PUBLIC Eigen3::Eigen PRIVATE yaml-cpp spdlog::spdlog
                       nlohmann_json::nlohmann_json)
 foreach(loader problem plan)
   add_executable(fuzz_${loader} fuzz_${loader}.cpp)
