@@ -2,6 +2,7 @@
 // `sast bench FAMILY|PROBLEM...`: the paper's experiments, written as OMPL's benchmark log and
 // a Markdown summary (Tables I-III).
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <iostream>
 #include <memory>
@@ -58,18 +59,18 @@ int runBench(BenchOptions opts) {
 
   std::size_t runs = 0;
   for (const BenchPlanner& p : experiment.planners) runs += p.runs.size();
-  std::cerr << fmt::format("{}{} runs in {:.0f} s\n", interrupted ? "interrupted: " : "", runs,
-                           experiment.total_time);
+  spdlog::info("{}{} runs in {:.0f} s", interrupted ? "interrupted: " : "", runs,
+               experiment.total_time);
   if (!opts.log.empty()) {
     writeFileAtomically(opts.log, benchLogText(experiment));
-    std::cerr << "wrote " << opts.log << "\n";
+    spdlog::info("wrote {}", opts.log);
   }
   const std::string summary = benchSummaryMarkdown(experiment);
   if (opts.summary.empty()) {
     std::cout << summary;
   } else {
     writeFileAtomically(opts.summary, summary);
-    std::cerr << "wrote " << opts.summary << "\n";
+    spdlog::info("wrote {}", opts.summary);
   }
   return interrupted ? kInterrupted : kOk;
 }

@@ -39,6 +39,10 @@ inline constexpr const char* kUniformOrientationsHelp =
     "object in a resting pose, its start or goal one preferred, turned about the vertical; "
     "docs/planner.md)";
 
+/// Help of --json (check, validate, plan).
+inline constexpr const char* kJsonHelp =
+    "print the result as one JSON object on stdout instead of text (docs/formats.md)";
+
 /// Help of --exact-checks (plan and bench).
 inline constexpr const char* kExactChecksHelp =
     "check the arm's states with its exact collision shapes through FCL (default: the "

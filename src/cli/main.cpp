@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `sast`: a thin command-line layer over the sast library.
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <cstdint>
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/terminal.h"
 #include "sast/core/error.h"
 
 int main(int argc, char** argv) {
@@ -12,6 +17,28 @@ int main(int argc, char** argv) {
       "embedded physics simulator"};
   app.set_version_flag("--version", std::string("sast ") + SAST_VERSION);
   app.require_subcommand(1);
+  // Messages on stderr (results go to stdout): the log of sast and of DART and OMPL under it,
+  // the profile and progress lines; errors are printed below, whatever the level.
+  auto log = spdlog::stderr_logger_mt("sast");
+  log->set_pattern("%v");
+  spdlog::set_default_logger(log);
+  spdlog::set_level(spdlog::level::info);
+  app.fallthrough();  // the options below may also follow the subcommand
+  auto* verbose = app.add_flag_function(
+      "-v,--verbose",
+      [](std::int64_t count) {
+        spdlog::set_level(count >= 2 ? spdlog::level::trace : spdlog::level::debug);
+      },
+      "more messages on stderr: -v the details of sast, DART and OMPL (their warnings), -vv "
+      "everything they say");
+  app.add_flag_callback(
+         "-q,--quiet", [] { spdlog::set_level(spdlog::level::warn); },
+         "no messages on stderr but warnings and errors (no progress or profile lines)")
+      ->excludes(verbose);
+  app.add_option_function<double>(
+         "--progress-interval", [](double s) { StatusLine::setLinePeriod(s); },
+         "s between progress lines when stderr is not a terminal (default 10)")
+      ->check(inRange(0.01, 3600, " s"));
   int status = kOk;
   addCheck(app, status);
   addGenerate(app, status);

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 
@@ -32,7 +34,36 @@ struct PlanOptions {
   bool no_motion_checks = false;
   bool uniform_orientations = false;
   bool exact_checks = false;
+  bool json = false;
 };
+
+/// `sast plan --json`: the run's summary as one JSON object (docs/formats.md).
+nlohmann::json summaryJson(const PlanOptions& opts, const Problem& problem,
+                           const SastResult& result, std::uint64_t seed) {
+  const PlanStats& stats = result.plan.stats;
+  const bool solved = result.status == SastStatus::Solved;
+  nlohmann::json times = nlohmann::json::object(), counts = nlohmann::json::object();
+  for (const auto& [name, value] : profileTimes(result.profile)) times[name] = value;
+  for (const auto& [name, value] : profileCounts(result.profile)) counts[name] = value;
+  const auto path = [&](const std::string& p) {
+    return solved && !p.empty() ? nlohmann::json(p) : nlohmann::json(nullptr);
+  };
+  return {{"problem", problem.name()},
+          {"status", statusName(result.status)},
+          {"reason", result.reason},
+          {"seed", seed},
+          {"solve_time", stats.solve_time},
+          {"simplify_time", stats.simplify_time},
+          {"raw_length", stats.raw_length},
+          {"length", solved ? nlohmann::json(stats.length) : nlohmann::json(nullptr)},
+          {"nodes", stats.nodes},
+          {"stability_checks", stats.stability_checks},
+          {"motion_plans", stats.motion_plans},
+          {"motion_checks", !opts.no_motion_checks},
+          {"plan_file", path(opts.output)},
+          {"html_file", path(opts.html)},
+          {"profile", {{"time", times}, {"count", counts}}}};
+}
 
 int runPlan(const PlanOptions& opts) {
   if (!opts.html.empty() && !htmlViewAvailable()) {
@@ -72,16 +103,24 @@ int runPlan(const PlanOptions& opts) {
     }
   }
 
-  std::cerr << "profile: " << profileSummary(result.profile) << "\n";
-  if (simplified) std::cerr << "profile: " << simplifySummary(*simplified) << "\n";
+  spdlog::info("profile: {}", profileSummary(result.profile));
+  if (simplified) spdlog::info("profile: {}", simplifySummary(*simplified));
   const PlanStats& stats = result.plan.stats;
   const std::string counts =
       fmt::format("{} nodes, {} stability checks, {} motion plans, seed {}", stats.nodes,
                   stats.stability_checks, stats.motion_plans, params.seed);
+  if (result.status == SastStatus::Solved) {
+    if (!opts.output.empty()) savePlan(result.plan, problem, opts.output);
+    if (!opts.html.empty()) saveHtmlView(problem, &result.plan, opts.html);
+  }
+  if (opts.json) {
+    std::cout << summaryJson(opts, problem, result, params.seed).dump(2) << "\n";
+    const bool invalid = result.status == SastStatus::InvalidStart ||
+                         result.status == SastStatus::InvalidGoal;
+    return result.status == SastStatus::Solved ? kOk : invalid ? kInvalid : kNoPlan;
+  }
   switch (result.status) {
     case SastStatus::Solved:
-      if (!opts.output.empty()) savePlan(result.plan, problem, opts.output);
-      if (!opts.html.empty()) saveHtmlView(problem, &result.plan, opts.html);
       std::cout << fmt::format(
           "solved {} in {:.1f} s: {} steps ({} before simplification, {:.1f} s), {}{}\n",
           problem.name(), stats.solve_time, stats.length, stats.raw_length, stats.simplify_time,
@@ -138,6 +177,7 @@ void addPlan(CLI::App& app, int& status) {
                 "paper's solution simplification)");
   cmd->add_flag("--uniform-orientations", opts->uniform_orientations, kUniformOrientationsHelp);
   cmd->add_flag("--exact-checks", opts->exact_checks, kExactChecksHelp);
+  cmd->add_flag("--json", opts->json, kJsonHelp);
   cmd->add_flag("--no-motion-checks", opts->no_motion_checks,
                 "the paper's ablation: search without planning TRANSIT/TRANSFER, plan the "
                 "motions of the found plan afterwards and report whether they are feasible");

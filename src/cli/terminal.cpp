@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "cli/terminal.h"
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -12,24 +13,42 @@ namespace {
 
 std::atomic<bool> interrupted{false};
 
+double line_period = 10.0;  // s, StatusLine::linePeriod()
+
+std::chrono::steady_clock::duration period() {
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(line_period));
+}
+
 extern "C" void onInterrupt(int) { interrupted = true; }
 
 }  // namespace
 
-StatusLine::StatusLine() : enabled_(isatty(STDERR_FILENO) == 1) {}
+StatusLine::StatusLine()
+    : terminal_(isatty(STDERR_FILENO) == 1),
+      next_(std::chrono::steady_clock::now() +
+            (terminal_ ? std::chrono::steady_clock::duration::zero() : period())) {}
 
 StatusLine::~StatusLine() {
   if (drawn_) std::cerr << "\r\033[K" << std::flush;
 }
 
 void StatusLine::draw(const std::string& text, bool force) {
-  if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (drawn_ && !force && now < next_) return;
+  if (!force && now < next_) return;
+  if (!terminal_) {
+    next_ = now + period();
+    spdlog::info("progress: {}", text);
+    return;
+  }
   next_ = now + std::chrono::milliseconds(100);
   drawn_ = true;
   std::cerr << "\r\033[K" << text << std::flush;
 }
+
+double StatusLine::linePeriod() { return line_period; }
+
+void StatusLine::setLinePeriod(double seconds) { line_period = seconds; }
 
 InterruptFlag::InterruptFlag() {
   interrupted = false;

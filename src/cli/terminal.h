@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// What long-running subcommands share: a status line on the terminal and a clean Ctrl-C.
+// What long-running subcommands share: progress on stderr and a clean Ctrl-C.
 #pragma once
 
 #include <atomic>
@@ -8,8 +8,9 @@
 
 namespace sast::cli {
 
-/// One status line on stderr, redrawn in place, only when stderr is a terminal; cleared when
-/// it goes out of scope.
+/// Progress of a long command on stderr. On a terminal: one status line, redrawn in place at
+/// most every 0.1 s, cleared when it goes out of scope. Elsewhere (a log file, CI, nohup): a
+/// "progress: " line through the log (info level) at most every linePeriod() seconds.
 class StatusLine {
  public:
   StatusLine();
@@ -17,11 +18,15 @@ class StatusLine {
   StatusLine(const StatusLine&) = delete;
   StatusLine& operator=(const StatusLine&) = delete;
 
-  /// Redraws the line with `text`, unless it was drawn less than 0.1 s ago and not `force`.
+  /// Shows `text`, unless the last one was shown less than the period ago and not `force`.
   void draw(const std::string& text, bool force = false);
 
+  /// s between progress lines when stderr is not a terminal (`--progress-interval`).
+  static double linePeriod();
+  static void setLinePeriod(double seconds);
+
  private:
-  bool enabled_;
+  bool terminal_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point next_;
 };

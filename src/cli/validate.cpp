@@ -2,6 +2,7 @@
 // `sast validate PROBLEM PLAN`: checks a plan independently of the planner.
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "sast/io/plan_io.h"
@@ -15,7 +16,26 @@ struct ValidateOptions {
   std::string problem, plan;
   ValidateParams params;
   bool no_execute = false;
+  bool json = false;
 };
+
+/// The verdict as JSON (docs/formats.md, machine-readable output): where it failed, with -1
+/// (null for the phase) for what does not apply.
+nlohmann::json json(const ValidationResult& r, const Plan& plan, bool executed) {
+  nlohmann::json j{{"valid", r.valid}, {"steps", plan.steps.size()}, {"executed", executed}};
+  if (r.valid) return j;
+  j["check"] = checkName(r.check);
+  j["arrangement"] = r.arrangement;
+  j["step"] = r.step;
+  j["phase"] = r.phase == Phase::Transit    ? nlohmann::json("transit")
+               : r.phase == Phase::Transfer ? nlohmann::json("transfer")
+                                            : nlohmann::json(nullptr);
+  j["waypoint"] = r.waypoint;
+  j["object"] = r.object;
+  j["amount"] = r.amount;
+  j["message"] = r.message;
+  return j;
+}
 }  // namespace
 
 void addValidate(CLI::App& app, int& status) {
@@ -59,6 +79,7 @@ void addValidate(CLI::App& app, int& status) {
       ->capture_default_str()
       ->check(range(ValidateParams::kHeldTolerance, " m"));
   cmd->add_flag("--no-execute", opts->no_execute, "skip the replay in the physics simulator");
+  cmd->add_flag("--json", opts->json, kJsonHelp);
   cmd->add_option("--execution-speed", p.execution_speed,
                   "rad/s: speed of the fastest joint in the replay")
       ->capture_default_str()
@@ -72,13 +93,16 @@ void addValidate(CLI::App& app, int& status) {
     const Plan plan = loadPlan(opts->plan, problem);
     opts->params.execute = !opts->no_execute;
     const ValidationResult r = validatePlan(problem, plan, opts->params);
+    status = r.valid ? kOk : kInvalid;
+    if (opts->json) {
+      std::cout << json(r, plan, opts->params.execute).dump(2) << "\n";
+      return;
+    }
     if (r.valid) {
       std::cout << "valid: " << plan.steps.size() << " steps"
                 << (opts->params.execute ? "" : " (not executed)") << "\n";
-      status = kOk;
     } else {
       std::cout << "invalid: " << r.message << "\n";
-      status = kInvalid;
     }
   });
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `sast view PROBLEM [PLAN] -o FILE.html`: writes the self-contained HTML replay.
-#include <iostream>
+#include <spdlog/spdlog.h>
+
 #include <optional>
 
 #include "cli/commands.h"
@@ -32,7 +33,7 @@ void addView(CLI::App& app, int& status) {
     std::optional<Plan> plan;
     if (!plan_path->empty()) plan = loadPlan(*plan_path, problem);
     saveHtmlView(problem, plan ? &*plan : nullptr, *output, *params);
-    std::cerr << "wrote " << *output << "\n";
+    spdlog::info("wrote {}", *output);
     status = kOk;
   });
 }

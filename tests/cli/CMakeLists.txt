@@ -4,3 +4,4 @@ sast_test(test_cli LABEL e2e TIMEOUT 600 test_check_cli.cpp test_generate_cli.cp
           test_validate_cli.cpp test_bench_cli.cpp ../support/hand_plan.cpp)
 add_dependencies(test_cli sast_cli)
 sast_uses_bench_db(test_cli)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 
 #include "support/run_sast.h"
 
@@ -68,6 +69,26 @@ TEST_F(CheckCli, TopplingGoalNamesTheObjectThatMoved) {
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(r.out.rfind("start: valid\ngoal: invalid: c0 moved ", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("(tolerance 0.005 m)"), std::string::npos) << r.out;
+}
+
+TEST_F(CheckCli, JsonGivesTheVerdictsAndTheObjectThatMoved) {
+  const fs::path file =
+      edited(kStack, "c0: {xyz: [0.5, 0.0, 0.125]}", "c0: {xyz: [0.54, 0.0, 0.125]}");
+  const CliResult r = sast("check --json '" + file.string() + "'");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.err, "");
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("problem"), "cube-stack");
+  EXPECT_EQ(j.at("valid"), false);
+  EXPECT_EQ(j.at("start").at("valid"), true);
+  EXPECT_EQ(j.at("start").at("message"), "valid");
+  const nlohmann::json& goal = j.at("goal");
+  EXPECT_EQ(goal.at("valid"), false);
+  EXPECT_EQ(goal.at("moved").at("object"), "c0");
+  EXPECT_GT(goal.at("moved").at("displacement").get<double>(), 0.005);
+  EXPECT_DOUBLE_EQ(goal.at("moved").at("tolerance").get<double>(), 0.005);
+  EXPECT_EQ(goal.at("message").get<std::string>().rfind("invalid: c0 moved ", 0), 0u);
+  EXPECT_FALSE(goal.contains("collision"));
 }
 
 TEST_F(CheckCli, CollidingStartNamesThePair) {

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "sast/io/plan_io.h"
@@ -40,6 +41,12 @@ class PlanCli : public ::testing::Test {
     return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  /// What the last plan() printed on stderr.
+  std::string stderrText() const {
+    std::stringstream ss;
+    ss << std::ifstream(dir_ / "stderr.txt").rdbuf();
+    return ss.str();
+  }
 
   fs::path dir_;
   std::string out;
@@ -94,6 +101,51 @@ TEST_F(PlanCli, SimplifyTimeKeepsTheBestPlanSoFarAndProfilesTheSimplification) {
   const Plan p = loadPlan(path("plan.json"), problem);
   EXPECT_EQ(p.stats.length, p.stats.raw_length);  // nothing was tried
   EXPECT_EQ(plan(kData + "swap2.yaml --simplify-time -1"), 2) << out;
+}
+
+TEST_F(PlanCli, JsonSummarisesTheRunAndQuietKeepsStderrEmpty) {
+  const std::string plan_file = path("plan.json");
+  ASSERT_EQ(plan(kData + "swap2.yaml --seed 1 --threads 1 --json -q -o " + plan_file), 0) << out;
+  EXPECT_EQ(stderrText(), "") << "-q: no profile lines";
+  const nlohmann::json j = nlohmann::json::parse(out);
+  const Plan p = loadPlan(plan_file, loadProblem(kData + "swap2.yaml"));
+  EXPECT_EQ(j.at("problem"), "swap2");
+  EXPECT_EQ(j.at("status"), "solved");
+  EXPECT_EQ(j.at("reason"), "");
+  EXPECT_EQ(j.at("seed"), 1);
+  EXPECT_EQ(j.at("length"), p.steps.size());
+  EXPECT_EQ(j.at("raw_length"), p.stats.raw_length);
+  EXPECT_EQ(j.at("nodes"), p.stats.nodes);
+  EXPECT_EQ(j.at("plan_file"), plan_file);
+  EXPECT_TRUE(j.at("html_file").is_null());
+  EXPECT_EQ(j.at("motion_checks"), true);
+  EXPECT_GT(j.at("profile").at("count").at("edges").get<int>(), 0);
+  EXPECT_GE(j.at("profile").at("time").at("motion").get<double>(), 0.0);
+
+  // Unsolved: the status and the reason, no plan file, exit 3.
+  ASSERT_EQ(plan(kData + "swap2.yaml --seed 1 --timeout 0.001 --json -o " + path("none.json")), 3)
+      << out;
+  const nlohmann::json none = nlohmann::json::parse(out);
+  EXPECT_EQ(none.at("status"), "timeout");
+  EXPECT_TRUE(none.at("length").is_null());
+  EXPECT_TRUE(none.at("plan_file").is_null());
+  EXPECT_FALSE(fs::exists(path("none.json")));
+}
+
+TEST_F(PlanCli, VerbosityAndProgressLinesOnStderr) {
+  // Not a terminal: progress lines at the interval asked for; -vv: OMPL's messages too.
+  ASSERT_EQ(plan(kData + "swap2.yaml --seed 1 --threads 1 -vv --progress-interval 0.01"), 0) << out;
+  const std::string err = stderrText();
+  EXPECT_NE(err.find("progress: "), std::string::npos) << err;
+  EXPECT_NE(err.find("ompl: "), std::string::npos) << err;
+  EXPECT_NE(err.find("profile: "), std::string::npos) << err;
+  EXPECT_EQ(out.rfind("solved swap2", 0), 0u) << out;
+  // The default: the profile, no library detail, no progress line in a run this short.
+  ASSERT_EQ(plan(kData + "swap2.yaml --seed 1 --threads 1"), 0) << out;
+  EXPECT_EQ(stderrText().find("ompl: "), std::string::npos) << stderrText();
+  EXPECT_NE(stderrText().find("profile: "), std::string::npos) << stderrText();
+  EXPECT_EQ(plan(kData + "swap2.yaml -q -v"), 2) << "-q and -v exclude each other";
+  EXPECT_EQ(plan(kData + "swap2.yaml --progress-interval 0"), 2);
 }
 
 TEST_F(PlanCli, InvalidStartExitsOneWithoutAPlan) {

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "sast/io/plan_io.h"
@@ -82,6 +83,28 @@ TEST_F(ValidateCli, PrintsTheFirstFailureOfAnInvalidPlan) {
   EXPECT_EQ(validate(kProblem + " " + path), 1) << out_ << err_;
   EXPECT_EQ(out_.rfind("invalid: continuity: step 1 transit waypoint 0: ", 0), 0u) << out_;
   EXPECT_EQ(out_.find('\n'), out_.size() - 1) << "one line: " << out_;
+}
+
+TEST_F(ValidateCli, JsonSaysWhereTheFirstFailureIs) {
+  const std::string valid = (dir_ / "valid.json").string();
+  savePlan(plan(), problem(), valid);
+  EXPECT_EQ(validate("--json " + kProblem + " " + valid), 0) << out_ << err_;
+  const nlohmann::json ok = nlohmann::json::parse(out_);
+  EXPECT_EQ(ok, (nlohmann::json{{"valid", true}, {"steps", 2}, {"executed", true}}));
+  Plan p = plan();
+  p.steps[1].transit[0][1] += 0.05;
+  const std::string path = (dir_ / "plan.json").string();
+  savePlan(p, problem(), path);
+  EXPECT_EQ(validate(kProblem + " " + path + " --json"), 1) << out_ << err_;
+  const nlohmann::json bad = nlohmann::json::parse(out_);
+  EXPECT_EQ(bad.at("valid"), false);
+  EXPECT_EQ(bad.at("check"), "continuity");
+  EXPECT_EQ(bad.at("step"), 1);
+  EXPECT_EQ(bad.at("phase"), "transit");
+  EXPECT_EQ(bad.at("waypoint"), 0);
+  EXPECT_EQ(bad.at("message").get<std::string>().rfind("continuity: step 1 transit waypoint 0", 0),
+            0u)
+      << bad.dump();
 }
 
 TEST_F(ValidateCli, MalformedInputIsStatus2WithTheFileAndKey) {

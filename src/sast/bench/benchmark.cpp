@@ -41,12 +41,6 @@ ompl::base::PlannerStatus::StatusType omplStatus(SastStatus status) {
   return S::UNKNOWN;
 }
 
-/// The search's profile, by activity (seconds).
-std::vector<std::pair<std::string, double>> profileTimes(const SastProfile& p) {
-  return {{"sample wait", p.sample_wait}, {"nearest", p.nearest}, {"collision", p.collision},
-          {"stability", p.stability},     {"grasps", p.grasps},   {"motion", p.motion}};
-}
-
 std::string boolean(bool value) { return value ? "1" : "0"; }
 
 /// The category of a MotionsInfeasible reason (Sast::planMotions: "step K (NAME): no QUERY

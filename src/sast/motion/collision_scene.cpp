@@ -23,7 +23,7 @@
 #include <unordered_set>
 
 #include "sast/core/error.h"
-#include "sast/core/quiet.h"
+#include "sast/core/log.h"
 #include "sast/motion/capsule_scene.h"
 #include "sast/robot/capsules.h"
 
@@ -35,10 +35,10 @@ using dart::dynamics::ShapePtr;
 using dart::dynamics::SimpleFrame;
 
 // FCL's primitive mode (exact boxes, spheres, cylinders instead of their meshes) logs a warning
-// on std::cerr when chosen; it is the mode we want, so the warning is swallowed.
+// on std::cerr when chosen; it is the mode we want, so the warning goes to the log (debug).
 dart::collision::CollisionDetectorPtr makeDetector() {
   auto detector = dart::collision::FCLCollisionDetector::create();
-  withCerrMuted(
+  withCerrLogged(
       [&] { detector->setPrimitiveShapeType(dart::collision::FCLCollisionDetector::PRIMITIVE); });
   return detector;
 }

@@ -11,6 +11,7 @@
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
+#include <spdlog/spdlog.h>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -41,9 +42,25 @@ constexpr double kLocalIkDamping = 1e-6;
 // Gain of the null-space motion towards the middle of the joint ranges, per iteration.
 constexpr double kLimitAvoidance = 0.1;
 
-void silenceOmpl() {
+// OMPL's messages go to the log (core/log.h): its warnings and errors at debug level, the rest
+// at trace level. Every outcome of an OMPL call is handled and reported by the motion planner
+// itself; OMPL's words are detail for `sast -v`. OMPL formats a message before the handler
+// sees it, a few per query: negligible beside the query.
+class OmplToLog : public ompl::msg::OutputHandler {
+ public:
+  void log(const std::string& text, ompl::msg::LogLevel level, const char*, int) override {
+    spdlog::log(level >= ompl::msg::LOG_WARN ? spdlog::level::debug : spdlog::level::trace,
+                "ompl: {}", text);
+  }
+};
+
+void routeOmplMessages() {
   static std::once_flag once;
-  std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
+  std::call_once(once, [] {
+    static OmplToLog handler;
+    ompl::msg::useOutputHandler(&handler);
+    ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
+  });
 }
 
 // OMPL's RNGs take their seeds from one process-wide generator unless given a local seed; these
@@ -183,7 +200,7 @@ struct MotionPlanner::Impl {
         robot(p.robot()),
         scene(problem, robot, params.held_tolerance, params.collision_model),
         kinematics(robot) {
-    silenceOmpl();
+    routeOmplMessages();
     const auto dof = static_cast<unsigned>(robot.dof());
     auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
     ob::RealVectorBounds bounds(dof);

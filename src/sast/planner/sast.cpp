@@ -55,6 +55,25 @@ std::string profileSummary(const SastProfile& p) {
       p.no_straight, p.no_motion, p.edges);
 }
 
+std::vector<std::pair<std::string, double>> profileTimes(const SastProfile& p) {
+  return {{"sample wait", p.sample_wait}, {"nearest", p.nearest}, {"collision", p.collision},
+          {"stability", p.stability},     {"grasps", p.grasps},   {"motion", p.motion}};
+}
+
+std::vector<std::pair<std::string, std::size_t>> profileCounts(const SastProfile& p) {
+  return {{"samples", p.samples},
+          {"sample_rounds", p.sample_rounds},
+          {"extends", p.extends},
+          {"moves", p.moves},
+          {"collisions", p.collisions},
+          {"unstable", p.unstable},
+          {"no_grasp", p.no_grasp},
+          {"no_ik", p.no_ik},
+          {"no_straight", p.no_straight},
+          {"no_motion", p.no_motion},
+          {"edges", p.edges}};
+}
+
 Sast::Sast(const Problem& problem, SastParams params)
     : problem_(problem),
       symmetries_(problem.symmetries()),

@@ -12,6 +12,8 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sast/core/plan.h"
 #include "sast/core/problem.h"
@@ -85,6 +87,11 @@ struct SastProfile {
 
 /// One line: where the time went and how the moves fared.
 std::string profileSummary(const SastProfile& profile);
+/// The profile's times by activity (s), named as in profileSummary(): "sample wait", "nearest",
+/// "collision", "stability", "grasps", "motion".
+std::vector<std::pair<std::string, double>> profileTimes(const SastProfile& profile);
+/// The profile's counts, named after SastProfile's fields ("samples", ..., "edges").
+std::vector<std::pair<std::string, std::size_t>> profileCounts(const SastProfile& profile);
 
 /// Progress of a running search, for display.
 struct SastProgress {

@@ -22,14 +22,16 @@
 #include <dart/dynamics/SphereShape.hpp>
 #include <dart/dynamics/WeldJoint.hpp>
 #include <dart/simulation/World.hpp>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <unordered_map>
+#include <utility>
 
 #include "sast/core/contacts.h"
 #include "sast/core/error.h"
 #include "sast/core/limits.h"
-#include "sast/core/quiet.h"
+#include "sast/core/log.h"
 #include "sast/core/stopwatch.h"
 
 namespace sast {
@@ -127,26 +129,31 @@ class LockedOdeDetector : private OdeGuard, public dc::OdeCollisionDetector {
  private:
   explicit LockedOdeDetector(std::size_t per_pair) : per_pair_(per_pair) { unlock(); }
 
-  /// At most per_pair_ contacts for each pair of shapes in `result`, in their order.
+  /// At most per_pair_ contacts for each pair of shapes in `result`, in their order. Linear in
+  /// the number of contacts (a hash of the unordered pair): a table carrying hundreds of
+  /// objects reports thousands of contacts at every step.
   void thin(dc::CollisionResult& result) const {
     if (per_pair_ == 0) return;
+    using Key = std::pair<const dc::CollisionObject*, const dc::CollisionObject*>;
+    struct KeyHash {
+      std::size_t operator()(const Key& k) const {
+        const std::hash<const void*> h;
+        return h(k.first) ^ (h(k.second) * 0x9e3779b97f4a7c15ULL);
+      }
+    };
+    std::unordered_map<Key, std::size_t, KeyHash> index;  // pair -> position in `pairs`
     std::vector<std::vector<dc::Contact>> pairs;
+    bool over = false;
     for (const dc::Contact& c : result.getContacts()) {
-      auto same = [&](const std::vector<dc::Contact>& p) {
-        return (p[0].collisionObject1 == c.collisionObject1 &&
-                p[0].collisionObject2 == c.collisionObject2) ||
-               (p[0].collisionObject1 == c.collisionObject2 &&
-                p[0].collisionObject2 == c.collisionObject1);
-      };
-      const auto it = std::find_if(pairs.begin(), pairs.end(), same);
-      if (it == pairs.end())
-        pairs.push_back({c});
-      else
-        it->push_back(c);
+      const Key key = std::minmax<const dc::CollisionObject*>(
+          c.collisionObject1, c.collisionObject2, std::less<const dc::CollisionObject*>());
+      const auto [it, added] = index.try_emplace(key, pairs.size());
+      if (added) pairs.emplace_back();
+      std::vector<dc::Contact>& p = pairs[it->second];
+      p.push_back(c);
+      over = over || p.size() > per_pair_;
     }
-    if (std::none_of(pairs.begin(), pairs.end(),
-                     [&](const auto& p) { return p.size() > per_pair_; }))
-      return;
+    if (!over) return;
     result.clear();
     for (std::vector<dc::Contact>& p : pairs) {
       spreadContacts(p, per_pair_);
@@ -171,8 +178,8 @@ dc::CollisionDetectorPtr makeCollisionDetector(CollisionBackend backend,
       return LockedOdeDetector::create(contacts_per_pair);
     case CollisionBackend::Fcl: {
       auto fcl = dc::FCLCollisionDetector::create();
-      // FCL's primitives, chosen knowingly (docs/simulator.md): DART's warning is muted.
-      withCerrMuted([&] { fcl->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE); });
+      // FCL's primitives, chosen knowingly (docs/simulator.md): DART's warning goes to the log.
+      withCerrLogged([&] { fcl->setPrimitiveShapeType(dc::FCLCollisionDetector::PRIMITIVE); });
       fcl->setContactPointComputationMethod(dc::FCLCollisionDetector::DART);
       return fcl;
     }

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The library's messages, and those of the libraries under it, through spdlog.
+#pragma once
+
+#include <functional>
+
+namespace sast {
+
+/// sast logs through spdlog's default logger (stderr unless the application installs another,
+/// at spdlog's level: info unless set). Its own messages and those of DART and OMPL are at debug
+/// or trace level, so a library user sees none of them unless asking for them (`sast -v`,
+/// spdlog::set_level). Messages are prefixed with their source: "dart: ", "ompl: " (the motion
+/// module routes OMPL's messages: docs/formats.md, logging).
+///
+/// Runs `f` with what it prints on std::cerr (DART's dtwarn and dterr write there) logged at
+/// debug level, one message per line, prefixed with "dart: ". std::cerr is one per process:
+/// every caller goes through one lock, so that two threads never swap its buffer at once, and
+/// the buffer is restored even when `f` throws.
+void withCerrLogged(const std::function<void()>& f);
+
+}  // namespace sast
