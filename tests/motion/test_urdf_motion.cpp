@@ -68,18 +68,19 @@ TEST(UrdfMotion, Arm6ReportsAnUnreachablePlace) {
   EXPECT_EQ(why.status, MotionStatus::Unreachable) << why.reason;
 }
 
-// The Panda-like URDF arm's fingers as the scene checks them: a pin just outside the open left
-// finger's pad collides with the empty hand and not with the hand closed on a 5 cm cube.
-// DISABLED: fails on main since the URDF work was rebased onto the module split, the held-object
-// allowance and ODE (the pin at the pad's tip does not collide with the open finger; 2 cm up the
-// finger it collides with the hand, and with the closed finger too). The finger geometry the
-// scene checks must be settled before this is enabled again (issue 17, open).
-TEST(UrdfMotion, DISABLED_FingersOpenWhenEmptyAndCloseOnTheHeldObject) {
+// The Panda-like URDF arm's fingers as the scene checks them: a pin through the outer face of
+// the open left finger's pad collides with the empty hand and not with the hand closed on a 5 cm
+// cube. Link meshes are surfaces to FCL (as in MoveIt): a pin wholly inside the pad, touching
+// none of its triangles, would not collide, so the pin crosses the pad's outer face
+// (docs/robot.md).
+TEST(UrdfMotion, FingersOpenWhenEmptyAndCloseOnTheHeldObject) {
   Problem::Data d = loadProblem(std::string(SAST_TEST_DATA) + "/swap_panda_like.yaml").data();
   const JointVector q = Eigen::Map<const JointVector>(d.robot.start.data(), 7);
   const Pose tcp = Robot(d.robot).tcpPose(q);
-  // The pad's centre is 0.00758 m beyond the finger joint's travel along the TCP's y.
-  d.obstacles.push_back({"pin", Shape::sphere(0.004), tcp * Eigen::Translation3d(0, 0.0476, 0)});
+  // Along the TCP's y the left pad spans [0.04, 0.0552] m open and [0.025, 0.0402] m closed on
+  // the cube (tests/data/panda_like_description: the finger joint's travel plus the pad's box
+  // in scripts/make_test_meshes); the pin spans [0.046, 0.058] m.
+  d.obstacles.push_back({"pin", Shape::sphere(0.006), tcp * Eigen::Translation3d(0, 0.052, 0)});
   const Problem p(d);
   MotionPlanner planner(p);
   CollisionScene& scene = planner.scene();
