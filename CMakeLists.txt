@@ -52,6 +52,26 @@ if(SAST_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+# The API reference, from the headers' /// comments: `cmake --build build --target sast_doc`
+# writes build/doc/html/index.html (Doxygen, Debian package doxygen).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DOXYGEN_PROJECT_NAME "sast")
+  set(DOXYGEN_PROJECT_BRIEF "Stable Arrangement Search Trees: the C++ library")
+  set(DOXYGEN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/doc)
+  set(DOXYGEN_FILE_PATTERNS *.h)
+  set(DOXYGEN_EXTRACT_ALL YES)
+  set(DOXYGEN_EXCLUDE_SYMBOLS "*::detail" "*::@*")
+  set(DOXYGEN_STRIP_FROM_PATH ${PROJECT_SOURCE_DIR}/src)
+  set(DOXYGEN_STRIP_FROM_INC_PATH ${PROJECT_SOURCE_DIR}/src)
+  set(DOXYGEN_GENERATE_LATEX NO)
+  set(DOXYGEN_QUIET YES)
+  set(DOXYGEN_WARN_IF_UNDOCUMENTED NO)
+  set(DOXYGEN_USE_MDFILE_AS_MAINPAGE ${PROJECT_SOURCE_DIR}/docs/api.md)
+  doxygen_add_docs(sast_doc ${PROJECT_SOURCE_DIR}/src/sast ${PROJECT_SOURCE_DIR}/docs/api.md
+                   COMMENT "The API reference (build/doc/html/index.html)")
+endif()
+
 # libFuzzer targets of the loaders (scripts/fuzz: clang only).
 option(SAST_FUZZ "Build the fuzz targets of tests/fuzz (needs clang)" OFF)
 if(SAST_FUZZ)

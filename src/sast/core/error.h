@@ -26,7 +26,7 @@ void requireInRange(double v, double lo, double hi, const std::string& key,
                     const std::string& unit = "");
 
 /// `text` (a file name, key or value taken from the input) fit for a one-line message: control
-/// characters escaped as \n, \t or \xNN, and, when that is longer than `max` characters, its
+/// characters escaped as `\n`, `\t` or `\xNN`, and, when that is longer than `max` characters, its
 /// middle replaced by "..." so that both ends stay readable.
 std::string printable(const std::string& text, std::size_t max = 80);
 
