@@ -4,6 +4,7 @@
 
 #include "sast/io/problem_io.h"
 #include "sast/planner/sast.h"
+#include "sast/planner/simplify.h"
 #include "sast/problems/generators.h"
 #include "sast/validate/validator.h"
 
@@ -81,6 +82,22 @@ TEST(Sast, MovesATrayCarryingACanCarryingACube) {
   ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
   EXPECT_GE(result.plan.steps.size(), 5u);  // cube, can, tray, can, cube
   expectValidPlan(problem, result.plan);
+}
+
+// A can picked upright by its side and set on another can's top: the simplest plan for
+// cylinders (their contacts, grasps and the replay) is one move, and the simplified plan is it.
+TEST(Sast, PutsACanOnACanInOneMove) {
+  const Problem problem = loadProblem(kData + "can_on_can.yaml");
+  const SastParams params = testParams(1, 300);
+  const SastResult result = Sast(problem, params).solve();
+  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
+  expectValidPlan(problem, result.plan);
+  SimplifyParams simplify;
+  simplify.motion = params.motion;
+  const Plan plan = PlanSimplifier(problem, simplify).simplify(result.plan, params.seed);
+  ASSERT_EQ(plan.steps.size(), 1u);
+  EXPECT_EQ(plan.steps[0].object, 1);
+  expectValidPlan(problem, plan);
 }
 
 // The goal shows the box on another face than the start: the resting-pose sampler reaches it.
