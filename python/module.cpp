@@ -319,6 +319,7 @@ void bindPlanner(py::module_& m) {
       .readonly("stability_time", &SimplifyReport::stability_time)
       .readonly("motion_time", &SimplifyReport::motion_time)
       .readonly("stability_checks", &SimplifyReport::stability_checks)
+      .readonly("stability_steps", &SimplifyReport::stability_steps)
       .readonly("memo_hits", &SimplifyReport::memo_hits)
       .readonly("motion_plans", &SimplifyReport::motion_plans)
       .readonly("reused_steps", &SimplifyReport::reused_steps)

@@ -44,11 +44,12 @@ std::string simplifySummary(const SimplifyReport& r) {
   return fmt::format(
       "simplify time (s): {:.2f} in all, collision {:.2f}, stability {:.2f}, grasps and motion "
       "{:.2f}; {} changes tried, {} kept: {} collide, {} unstable, {} without motion; {} "
-      "Stable() calls, {} memoised verdicts, {} motion plans, {} steps replanned between their "
+      "Stable() calls ({} physics steps), {} memoised verdicts, {} motion plans, {} steps "
+      "replanned between their "
       "own confs{}",
       r.time, r.collision_time, r.stability_time, r.motion_time, r.tried, r.kept, r.collide,
-      r.unstable, r.no_motion, r.stability_checks, r.memo_hits, r.motion_plans, r.reused_steps,
-      r.stopped ? "; stopped early" : "");
+      r.unstable, r.no_motion, r.stability_checks, r.stability_steps, r.memo_hits, r.motion_plans,
+      r.reused_steps, r.stopped ? "; stopped early" : "");
 }
 
 /// A shortened plan: its arrangements, and for each of its steps the plan's step it stems from.
@@ -88,34 +89,31 @@ PlanSimplifier::MemoKey PlanSimplifier::key(const Arrangement& a, int o) {
   return k;
 }
 
-bool PlanSimplifier::collisionFree(const Arrangement& a) {
-  Stopwatch watch(report_.collision_time);
-  const auto [it, fresh] = collision_memo_.try_emplace(key(a, -1), false);
+template <class Check>
+bool PlanSimplifier::memoised(std::map<MemoKey, bool>& memo, MemoKey key, double& time,
+                              const Check& check) {
+  Stopwatch watch(time);
+  const auto [it, fresh] = memo.try_emplace(std::move(key), false);
   if (fresh)
-    it->second = sim_.collisionFree(a);
+    it->second = check();
   else
     ++report_.memo_hits;
   return it->second;
+}
+
+bool PlanSimplifier::collisionFree(const Arrangement& a) {
+  return memoised(collision_memo_, key(a, -1), report_.collision_time,
+                  [&] { return sim_.collisionFree(a); });
 }
 
 bool PlanSimplifier::stableGivenStableWithout(const Arrangement& a, int o) {
-  Stopwatch watch(report_.stability_time);
-  const auto [it, fresh] = stable_memo_.try_emplace(key(a, o), false);
-  if (fresh)
-    it->second = sim_.stableGivenStableWithout(a, o);
-  else
-    ++report_.memo_hits;
-  return it->second;
+  return memoised(stable_memo_, key(a, o), report_.stability_time,
+                  [&] { return sim_.stableGivenStableWithout(a, o); });
 }
 
 bool PlanSimplifier::stableWithoutGivenStable(const Arrangement& a, int o) {
-  Stopwatch watch(report_.stability_time);
-  const auto [it, fresh] = without_memo_.try_emplace(key(a, o), false);
-  if (fresh)
-    it->second = sim_.stableWithoutGivenStable(a, o);
-  else
-    ++report_.memo_hits;
-  return it->second;
+  return memoised(without_memo_, key(a, o), report_.stability_time,
+                  [&] { return sim_.stableWithoutGivenStable(a, o); });
 }
 
 // Null moves; then, for each object o and each run of its moves a..b in a row (a < b, the plan's
@@ -205,66 +203,104 @@ std::vector<PlanSimplifier::Candidate> PlanSimplifier::changes(const Plan& plan)
   return out;
 }
 
+namespace {
+
+// How many objects but `o` sit elsewhere in `a` than in the arrangement of `plan` closest to it
+// among those with o where `a` has it: how far `a` is from an arrangement known to be stable
+// with o there.
+std::size_t novelty(const Plan& plan, const Arrangement& a, int o) {
+  const std::size_t io = static_cast<std::size_t>(o);
+  std::size_t best = a.size();
+  for (const Arrangement& known : plan.arrangements) {
+    if (!approxEqual(known[io], a[io], kSame)) continue;
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (i != io && !approxEqual(known[i], a[i], kSame)) ++differ;
+    best = std::min(best, differ);
+  }
+  return best;
+}
+
+}  // namespace
+
 template <class Stop>
 std::optional<Plan> PlanSimplifier::realize(const Plan& plan, const Candidate& c,
                                             const Stop& stop) {
   const std::size_t n = c.source.size();
-  // The changed arrangements: collision-free (cheap) first, then stable. Each is its base (a
-  // stable arrangement of the plan) with c.object moved: Stable(base \ o) given Stable(base),
-  // then Stable(α') given Stable(α' \ o) = Stable(base \ o).
+  // Each changed arrangement α' is its base α (a stable arrangement of the plan) with c.object
+  // moved. Cheapest and likeliest to refuse first: CollisionFree(α'), then Stable(α') given
+  // Stable(α' \ o), the check that refuses changes (o no longer supported, or in the way of
+  // what rests on it), from the arrangement least like a known stable one with o at its pose.
+  // A false verdict refuses the change whatever Stable(α' \ o) is (checked after the motions).
+  std::vector<std::size_t> changed;
   for (std::size_t k = 0; k <= n; ++k) {
-    if (c.changed[k] && !collisionFree(c.arrangements[k])) {
+    if (!c.changed[k]) continue;
+    if (!collisionFree(c.arrangements[k])) {
       ++report_.collide;
       return std::nullopt;
     }
+    changed.push_back(k);
   }
-  for (std::size_t k = 0; k <= n; ++k) {
-    if (!c.changed[k]) continue;
-    if (!stableWithoutGivenStable(plan.arrangements[c.base[k]], c.object) ||
-        !stableGivenStableWithout(c.arrangements[k], c.object)) {
-      ++report_.unstable;
-      return std::nullopt;
-    }
-  }
-  // Stable(α_cur \ p) (= Stable(α_next \ p)) of each step moving p out of a changed arrangement
-  // (α_cur is stable now); unchanged ones held in the plan. The merged move picks c.object out
-  // of α_cur, whose version without it is Stable(base \ o), checked above.
-  std::vector<bool> same(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t s = c.source[k];
-    same[k] = !c.merged[k] && approxEqual(c.arrangements[k], plan.arrangements[s], kSame) &&
-              approxEqual(c.arrangements[k + 1], plan.arrangements[s + 1], kSame);
-    const int p = plan.steps[s].object;
-    if (c.changed[k] && !c.merged[k] && !stableWithoutGivenStable(c.arrangements[k], p)) {
+  std::vector<std::size_t> far(n + 1);
+  for (const std::size_t k : changed) far[k] = novelty(plan, c.arrangements[k], c.object);
+  std::stable_sort(changed.begin(), changed.end(),
+                   [&](std::size_t x, std::size_t y) { return far[x] > far[y]; });
+  for (const std::size_t k : changed) {
+    if (!stableGivenStableWithout(c.arrangements[k], c.object)) {
       ++report_.unstable;
       return std::nullopt;
     }
   }
 
+  std::optional<Plan> out = motions(plan, c, stop);
+  if (!out) {
+    ++report_.no_motion;
+    return std::nullopt;
+  }
+
+  // The checks that nearly always hold, last: the precondition of those above, Stable(α' \ o)
+  // = Stable(α \ o) given Stable(α); and Stable(α' \ p) of each step moving p out of a changed
+  // arrangement (Algorithm 3's check; α' was found stable). Unchanged arrangements held in the
+  // plan; the merged move picks o out of α', whose version without it is Stable(α \ o).
+  for (const std::size_t k : changed) {
+    const bool picks = k < n && !c.merged[k];
+    if (!stableWithoutGivenStable(plan.arrangements[c.base[k]], c.object) ||
+        (picks && !stableWithoutGivenStable(c.arrangements[k], plan.steps[c.source[k]].object))) {
+      ++report_.unstable;
+      return std::nullopt;
+    }
+  }
+  return out;
+}
+
+template <class Stop>
+std::optional<Plan> PlanSimplifier::motions(const Plan& plan, const Candidate& c,
+                                            const Stop& stop) {
   // Grasps and motions, in the order of execution: each TRANSIT starts where the arm is.
   Stopwatch watch(report_.motion_time);
+  const std::size_t n = c.source.size();
   const std::size_t plans = motion_.motionPlans();
+  struct Count {  // the queries made, however this ends
+    SimplifyReport& report;
+    const MotionPlanner& motion;
+    std::size_t plans;
+    ~Count() { report.motion_plans += motion.motionPlans() - plans; }
+  } count{report_, motion_, plans};
   Plan out = plan;
   out.arrangements = c.arrangements;
   out.steps.clear();
   const std::vector<double>& start = problem_.robot().start;
   JointVector q =
       Eigen::Map<const Eigen::VectorXd>(start.data(), static_cast<Eigen::Index>(start.size()));
-  auto finish = [&](bool ok) -> std::optional<Plan> {
-    report_.motion_plans += motion_.motionPlans() - plans;
-    if (!ok) {
-      ++report_.no_motion;
-      return std::nullopt;
-    }
-    return out;
-  };
   for (std::size_t k = 0; k < n; ++k) {
-    if (stop()) return finish(false);
+    if (stop()) return std::nullopt;
     const PlanStep& old = plan.steps[c.source[k]];
     const int o = old.object;
     const Arrangement& before = c.arrangements[k];
+    const bool same = !c.merged[k] && approxEqual(before, plan.arrangements[c.source[k]], kSame) &&
+                      approxEqual(c.arrangements[k + 1], plan.arrangements[c.source[k] + 1], kSame);
     std::optional<PlanStep> step;
-    if (same[k]) {
+    if (same) {
       // The same move in the same surroundings: its grasp and TRANSFER stand, and its TRANSIT
       // when the arm comes from where it came from.
       if ((old.transit.front() - q).cwiseAbs().maxCoeff() <= kSameConf) {
@@ -297,17 +333,17 @@ std::optional<Plan> PlanSimplifier::realize(const Plan& plan, const Candidate& c
       if (!transfer) continue;
       step = PlanStep{o, confs->grasp, std::move(*transit), std::move(*transfer)};
     }
-    if (!step) return finish(false);
+    if (!step) return std::nullopt;
     q = step->transfer.back();
     out.steps.push_back(std::move(*step));
   }
-  return finish(true);
+  return out;
 }
 
 Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyReport* report,
                               const std::atomic<bool>* interrupt) {
   const double started = now();
-  const std::size_t checks = sim_.stabilityChecks();
+  const std::size_t checks = sim_.stabilityChecks(), steps = sim_.stabilitySteps();
   rng_ = makeRng(seed, kSimplifyStream);
   motion_.reseed(seed);
   report_ = {};
@@ -335,6 +371,7 @@ Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyRepo
   }
   report_.time = now() - started;
   report_.stability_checks = sim_.stabilityChecks() - checks;
+  report_.stability_steps = sim_.stabilitySteps() - steps;
   cur.stats.length = static_cast<int>(cur.steps.size());
   cur.stats.simplify_time = report_.time;
   if (report != nullptr) *report = report_;

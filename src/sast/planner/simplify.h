@@ -43,9 +43,11 @@ struct SimplifyReport {
   double stability_time = 0;         ///< s in Stable()
   double motion_time = 0;            ///< s in SampleGraspConfs and TRANSIT/TRANSFER planning
   std::size_t stability_checks = 0;  ///< Stable() calls simulated
-  std::size_t memo_hits = 0;         ///< verdicts (collision, stability) taken from the memo
-  std::size_t motion_plans = 0;      ///< TRANSIT/TRANSFER queries
-  std::size_t reused_steps = 0;      ///< replanned steps whose own pick and place confs served
+  /// physics steps those calls simulated (the cost of stability, whatever the machine's load)
+  std::size_t stability_steps = 0;
+  std::size_t memo_hits = 0;     ///< verdicts (collision, stability) taken from the memo
+  std::size_t motion_plans = 0;  ///< TRANSIT/TRANSFER queries
+  std::size_t reused_steps = 0;  ///< replanned steps whose own pick and place confs served
   bool stopped = false;  ///< stopped by the time limit or the interrupt before nothing changed
 };
 
@@ -88,15 +90,20 @@ class PlanSimplifier {
   /// `stop()` became true on the way).
   template <class Stop>
   std::optional<Plan> realize(const Plan& plan, const Candidate& c, const Stop& stop);
-  /// The memoised verdicts on arrangements; `removed` -1: Stable(α) given Stable(α \ o) of
-  /// the object o that differs from a stable arrangement, else Stable(α \ removed) given
-  /// Stable(α).
+  /// The grasps and motions of `c`'s steps (part of realize()), or nullopt.
+  template <class Stop>
+  std::optional<Plan> motions(const Plan& plan, const Candidate& c, const Stop& stop);
+  /// An arrangement's exact poses and an object index (-1 for none): what a verdict is on.
+  using MemoKey = std::pair<int, std::vector<double>>;
+  static MemoKey key(const Arrangement& a, int o);
+  /// memo[key], from `check()` (its wall time added to `time`) when it is not there yet.
+  template <class Check>
+  bool memoised(std::map<MemoKey, bool>& memo, MemoKey key, double& time, const Check& check);
+  /// The memoised verdicts: CollisionFree(α); Stable(α) given Stable(α \ o), o the object that
+  /// differs from a stable arrangement; Stable(α \ o) given Stable(α).
   bool collisionFree(const Arrangement& a);
   bool stableGivenStableWithout(const Arrangement& a, int o);
   bool stableWithoutGivenStable(const Arrangement& a, int o);
-
-  using MemoKey = std::pair<int, std::vector<double>>;
-  static MemoKey key(const Arrangement& a, int o);
 
   const Problem problem_;
   SimplifyParams params_;
