@@ -300,6 +300,20 @@ std::optional<Plan> PlanSimplifier::motions(const Plan& plan, const Candidate& c
     const bool same = !c.merged[k] && approxEqual(before, plan.arrangements[c.source[k]], kSame) &&
                       approxEqual(c.arrangements[k + 1], plan.arrangements[c.source[k] + 1], kSame);
     std::optional<PlanStep> step;
+    // A step that found no grasp or motion before (the same arrangements before and after, the
+    // arm coming from the same configuration) fails again without the rounds of replanning.
+    std::vector<double> failure;
+    const bool planned = !same || (old.transit.front() - q).cwiseAbs().maxCoeff() > kSameConf;
+    if (planned) {
+      failure = key(before, -1).second;
+      const std::vector<double> after = key(c.arrangements[k + 1], -1).second;
+      failure.insert(failure.end(), after.begin(), after.end());
+      failure.insert(failure.end(), q.data(), q.data() + q.size());
+      if (motion_failures_.count(failure) != 0) {
+        ++report_.memo_hits;
+        return std::nullopt;
+      }
+    }
     if (same) {
       // The same move in the same surroundings: its grasp and TRANSFER stand, and its TRANSIT
       // when the arm comes from where it came from.
@@ -333,7 +347,10 @@ std::optional<Plan> PlanSimplifier::motions(const Plan& plan, const Candidate& c
       if (!transfer) continue;
       step = PlanStep{o, confs->grasp, std::move(*transit), std::move(*transfer)};
     }
-    if (!step) return std::nullopt;
+    if (!step) {
+      if (!stop()) motion_failures_.insert(std::move(failure));
+      return std::nullopt;
+    }
     q = step->transfer.back();
     out.steps.push_back(std::move(*step));
   }

@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,7 +46,7 @@ struct SimplifyReport {
   std::size_t stability_checks = 0;  ///< Stable() calls simulated
   /// physics steps those calls simulated (the cost of stability, whatever the machine's load)
   std::size_t stability_steps = 0;
-  std::size_t memo_hits = 0;     ///< verdicts (collision, stability) taken from the memo
+  std::size_t memo_hits = 0;     ///< verdicts (collision, stability, no motion) from the memo
   std::size_t motion_plans = 0;  ///< TRANSIT/TRANSFER queries
   std::size_t reused_steps = 0;  ///< replanned steps whose own pick and place confs served
   bool stopped = false;  ///< stopped by the time limit or the interrupt before nothing changed
@@ -112,6 +113,8 @@ class PlanSimplifier {
   std::mt19937_64 rng_;
   SimplifyReport report_;
   std::map<MemoKey, bool> collision_memo_, stable_memo_, without_memo_;
+  /// Steps that found no grasp or motion: the poses before and after, the arm's configuration.
+  std::set<std::vector<double>> motion_failures_;
 };
 
 }  // namespace sast
