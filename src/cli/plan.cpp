@@ -93,6 +93,9 @@ int runPlan(const PlanOptions& opts) {
                                   p.goal_tree));
       });
     }
+    // The search's profile as soon as it ends: it is what the user reads while the plan is
+    // simplified.
+    spdlog::info("profile: {}", profileSummary(result.profile));
     if (result.status == SastStatus::Solved && !opts.no_simplify) {
       SimplifyParams simplify;
       simplify.motion = params.motion;
@@ -103,7 +106,6 @@ int runPlan(const PlanOptions& opts) {
     }
   }
 
-  spdlog::info("profile: {}", profileSummary(result.profile));
   if (simplified) spdlog::info("profile: {}", simplifySummary(*simplified));
   const PlanStats& stats = result.plan.stats;
   const std::string counts =
@@ -115,8 +117,8 @@ int runPlan(const PlanOptions& opts) {
   }
   if (opts.json) {
     std::cout << summaryJson(opts, problem, result, params.seed).dump(2) << "\n";
-    const bool invalid = result.status == SastStatus::InvalidStart ||
-                         result.status == SastStatus::InvalidGoal;
+    const bool invalid =
+        result.status == SastStatus::InvalidStart || result.status == SastStatus::InvalidGoal;
     return result.status == SastStatus::Solved ? kOk : invalid ? kInvalid : kNoPlan;
   }
   switch (result.status) {

@@ -11,6 +11,7 @@
 
 #include "sast/io/plan_io.h"
 #include "sast/io/problem_io.h"
+#include "sast/validate/validator.h"
 
 namespace sast {
 namespace {
@@ -146,6 +147,36 @@ TEST_F(PlanCli, VerbosityAndProgressLinesOnStderr) {
   EXPECT_NE(stderrText().find("profile: "), std::string::npos) << stderrText();
   EXPECT_EQ(plan(kData + "swap2.yaml -q -v"), 2) << "-q and -v exclude each other";
   EXPECT_EQ(plan(kData + "swap2.yaml --progress-interval 0"), 2);
+}
+
+// Ctrl-C once the search has ended (its profile line is printed then) stops the
+// simplification: the shortest plan found so far is written, whole and valid (replay included).
+// rotate seed 3: the search ends after seconds, the simplification takes seconds more (Stable()
+// of pyramids), so that the interrupt arrives during it.
+TEST_F(PlanCli, CtrlCDuringSimplificationWritesTheBestPlanSoFar) {
+  const std::string exe = std::string("'") + SAST_EXECUTABLE + "'";
+  const std::string problem_file = path("rotate.yaml"), plan_file = path("plan.json");
+  const std::string err = path("stderr.txt");
+  ASSERT_EQ(std::system((exe + " generate rotate --seed 3 -o '" + problem_file + "'").c_str()), 0);
+  const std::string cmd = exe + " plan '" + problem_file + "' --seed 3 --threads 1 -o '" +
+                          plan_file + "' >'" + path("stdout.txt") + "' 2>'" + err +
+                          "' & pid=$!; while kill -0 $pid 2>/dev/null && ! grep -q "
+                          "'^profile: time' '" +
+                          err + "'; do sleep 0.02; done; kill -INT $pid; wait $pid";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  ASSERT_EQ(WEXITSTATUS(raw), 0) << ss.str();
+  EXPECT_NE(ss.str().find("stopped early"), std::string::npos) << ss.str();
+  const Problem problem = loadProblem(problem_file);
+  const Plan p = loadPlan(plan_file, problem);
+  EXPECT_TRUE(p.solved);
+  EXPECT_EQ(p.stats.length, static_cast<int>(p.steps.size()));
+  EXPECT_LE(p.stats.length, p.stats.raw_length);
+  const ValidationResult v = validatePlan(problem, p);
+  EXPECT_TRUE(v.valid) << v.message;
 }
 
 TEST_F(PlanCli, InvalidStartExitsOneWithoutAPlan) {
