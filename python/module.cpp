@@ -230,6 +230,8 @@ void bindPlanner(py::module_& m) {
       .readonly("stability", &SastProfile::stability)
       .readonly("grasps", &SastProfile::grasps)
       .readonly("motion", &SastProfile::motion)
+      .readonly("stability_checks", &SastProfile::stability_checks)
+      .readonly("stability_reused", &SastProfile::stability_reused)
       .readonly("samples", &SastProfile::samples)
       .readonly("sample_rounds", &SastProfile::sample_rounds)
       .readonly("extends", &SastProfile::extends)

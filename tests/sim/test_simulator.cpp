@@ -210,6 +210,72 @@ TEST(SimulatorIncremental, UnstablePlacementIsRejectedWithFarObjectsParked) {
   EXPECT_TRUE(r.object == 2 || r.object == 3);
 }
 
+// An island simulated before, at the same poses, is answered from memory, with the verdict and
+// report a fresh simulation gives; a far object's move does not change the island, any change
+// of an island object's pose does.
+TEST(SimulatorIncremental, RepeatedIslandIsAnsweredFromMemory) {
+  Arrangement a = cubes(4).start();  // c0, c1 stacked at (0.5, 0)
+  a[2] = at(0.7, 0.2, kSide / 2);
+  a[3] = at(0.7, 0.2, 1.5 * kSide);  // on c2
+  const Problem p = cubes(4, a);
+  SimulatorOptions fresh_options;
+  fresh_options.reuse_verdicts = false;
+  Simulator sim(p), fresh(p, fresh_options);
+  StabilityReport r, rf;
+  EXPECT_TRUE(sim.stableGivenStableWithout(a, 3, &r));
+  const std::size_t steps = sim.stabilitySteps();
+  EXPECT_GT(steps, 0u);
+  Arrangement far = a;
+  far[1] = at(0.3, -0.2, kSide / 2);  // c1 off the stack, far from c2, c3
+  StabilityReport again;
+  EXPECT_TRUE(sim.stableGivenStableWithout(far, 3, &again));
+  EXPECT_EQ(sim.stabilitySteps(), steps);
+  EXPECT_EQ(sim.stabilityReused(), 1u);
+  EXPECT_EQ(sim.stabilityChecks(), 2u);
+  EXPECT_EQ(again.object, r.object);
+  EXPECT_EQ(again.displacement, r.displacement);
+  EXPECT_TRUE(fresh.stableGivenStableWithout(far, 3, &rf));
+  EXPECT_EQ(rf.object, r.object);
+  EXPECT_NEAR(rf.displacement, r.displacement, 1e-9);
+  // Taking c3 off is another question (c2 alone), and so is c3 placed 1e-12 m away.
+  EXPECT_TRUE(sim.stableWithoutGivenStable(a, 3));
+  EXPECT_GT(sim.stabilitySteps(), steps);
+  const std::size_t more = sim.stabilitySteps();
+  Arrangement nudged = a;
+  nudged[3].translation().x() += 1e-12;
+  EXPECT_TRUE(sim.stableGivenStableWithout(nudged, 3));
+  EXPECT_GT(sim.stabilitySteps(), more);
+  EXPECT_EQ(sim.stabilityReused(), 1u);
+  // An unstable verdict is remembered as well.
+  Arrangement over = a;
+  over[3] = at(0.7 + 0.6 * kSide, 0.2, 1.5 * kSide);
+  EXPECT_FALSE(sim.stableGivenStableWithout(over, 3, &r));
+  EXPECT_FALSE(sim.stableGivenStableWithout(over, 3, &again));
+  EXPECT_EQ(sim.stabilityReused(), 2u);
+  EXPECT_EQ(again.object, 3);
+  EXPECT_EQ(again.displacement, r.displacement);
+  EXPECT_FALSE(fresh.stableGivenStableWithout(over, 3, &rf));
+  EXPECT_EQ(rf.object, 3);
+  EXPECT_EQ(fresh.stabilityReused(), 0u);
+}
+
+// stableUntilRest(): every object simulated, accepted once at rest; the full check agrees.
+TEST(Simulator, StableUntilRestAcceptsARestingStackEarly) {
+  const Problem p = cubes(6);
+  Simulator sim(p);
+  StabilityReport r;
+  EXPECT_TRUE(sim.stableUntilRest(p.start(), &r));
+  EXPECT_LT(sim.stabilitySteps(), 300u);
+  EXPECT_LT(r.displacement, 0.1 * p.physics().displacement_tolerance);
+  EXPECT_TRUE(sim.stable(p.start()));
+  Arrangement a = p.start();
+  a[5] = at(0.5 + 0.6 * kSide, 0, 5.5 * kSide);
+  EXPECT_FALSE(sim.stableUntilRest(a, &r));
+  EXPECT_EQ(r.object, 5);
+  EXPECT_FALSE(sim.stable(a));
+  EXPECT_THROW(sim.stableUntilRest(Arrangement(5, Pose::Identity())), InputError);
+}
+
 TEST(Simulator, DroppedCubeSettlesOnTheTable) {
   Arrangement a = {at(0.5, 0.1, 0.2, 0.3)};
   Simulator sim(cubes(1, a));

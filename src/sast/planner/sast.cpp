@@ -47,12 +47,13 @@ const char* statusName(SastStatus status) {
 std::string profileSummary(const SastProfile& p) {
   return fmt::format(
       "time (s): sample wait {:.2f}, nearest {:.3f}, collision {:.2f}, stability {:.2f}, "
-      "grasps {:.2f}, motion {:.2f}; {} samples of {} rounds, {} extends, {} moves: {} "
+      "grasps {:.2f}, motion {:.2f}; {} stability checks ({} from memory); {} samples of {} "
+      "rounds, {} extends, {} moves: {} "
       "collide, {} unstable, {} without grasp ({} without IK, {} without straight segments), {} "
       "without motion, {} edges",
-      p.sample_wait, p.nearest, p.collision, p.stability, p.grasps, p.motion, p.samples,
-      p.sample_rounds, p.extends, p.moves, p.collisions, p.unstable, p.no_grasp, p.no_ik,
-      p.no_straight, p.no_motion, p.edges);
+      p.sample_wait, p.nearest, p.collision, p.stability, p.grasps, p.motion, p.stability_checks,
+      p.stability_reused, p.samples, p.sample_rounds, p.extends, p.moves, p.collisions, p.unstable,
+      p.no_grasp, p.no_ik, p.no_straight, p.no_motion, p.edges);
 }
 
 std::vector<std::pair<std::string, double>> profileTimes(const SastProfile& p) {
@@ -90,8 +91,9 @@ std::optional<std::string> Sast::invalidity(const Arrangement& a) {
     return fmt::format("{} and {} intersect ({:.1f} mm deep)", collision.a, collision.b,
                        collision.depth * 1e3);
   }
+  // Judged as every vertex the search adds (stableUntilRest(): early acceptance at rest).
   StabilityReport stability;
-  if (!sim_.stable(a, &stability)) {
+  if (!sim_.stableUntilRest(a, &stability)) {
     return fmt::format("not stable: {} moves {:.1f} mm within {} s",
                        problem_.objects()[static_cast<std::size_t>(stability.object)].name,
                        stability.displacement * 1e3, problem_.physics().settle_time);
@@ -357,6 +359,7 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
   progress_ = std::move(progress);
   const double collision_time = sim_.collisionTime(), stability_time = sim_.stabilityTime();
   const double grasp_time = motion_.graspTime(), motion_time = motion_.motionTime();
+  const std::size_t checks = sim_.stabilityChecks(), reused = sim_.stabilityReused();
 
   SastResult result;
   Plan& plan = result.plan;
@@ -374,6 +377,8 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
     plan.stats.motion_plans = motion_.motionPlans();
     profile_.collision = sim_.collisionTime() - collision_time;
     profile_.stability = sim_.stabilityTime() - stability_time;
+    profile_.stability_checks = sim_.stabilityChecks() - checks;
+    profile_.stability_reused = sim_.stabilityReused() - reused;
     profile_.grasps = motion_.graspTime() - grasp_time;
     profile_.motion = motion_.motionTime() - motion_time;
     result.profile = profile_;

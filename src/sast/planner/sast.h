@@ -61,12 +61,15 @@ const char* statusName(SastStatus status);
 /// Every object move Extend attempts ends in exactly one of collisions, unstable, no_grasp,
 /// no_motion, edges or (when the run is stopped meanwhile) none of them.
 struct SastProfile {
-  double sample_wait = 0;         ///< waiting for SampleArrangement
-  double nearest = 0;             ///< GetNearest
-  double collision = 0;           ///< CollisionFree
-  double stability = 0;           ///< Stable
-  double grasps = 0;              ///< SampleGraspConfs (IK)
-  double motion = 0;              ///< TRANSIT / TRANSFER planning
+  double sample_wait = 0;            ///< waiting for SampleArrangement
+  double nearest = 0;                ///< GetNearest
+  double collision = 0;              ///< CollisionFree
+  double stability = 0;              ///< Stable
+  double grasps = 0;                 ///< SampleGraspConfs (IK)
+  double motion = 0;                 ///< TRANSIT / TRANSFER planning
+  std::size_t stability_checks = 0;  ///< Stable() questions asked (start and goal included)
+  /// of which answered from the simulator's memory of verdicts (SimulatorOptions::reuse_verdicts)
+  std::size_t stability_reused = 0;
   std::size_t samples = 0;        ///< arrangements taken from the sampler
   std::size_t sample_rounds = 0;  ///< sampling rounds run by the sampler threads
   std::size_t extends = 0;        ///< Extend calls

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <dart/collision/CollisionGroup.hpp>
 #include <dart/collision/CollisionObject.hpp>
 #include <dart/collision/bullet/BulletCollisionDetector.hpp>
@@ -401,6 +402,11 @@ bool Simulator::stable(const Arrangement& a, StabilityReport* report) {
   return runStability(a, std::vector<bool>(a.size(), true), false, report);
 }
 
+bool Simulator::stableUntilRest(const Arrangement& a, StabilityReport* report) {
+  checkSize(a, problem_);
+  return runMemoised(a, std::vector<bool>(a.size(), true), report);
+}
+
 bool Simulator::stableWithout(const Arrangement& a, int removed, StabilityReport* report) {
   checkSize(a, problem_);
   checkIndex(removed, problem_, "stableWithout");
@@ -412,7 +418,7 @@ bool Simulator::stableWithout(const Arrangement& a, int removed, StabilityReport
 bool Simulator::stableGivenStableWithout(const Arrangement& a, int o, StabilityReport* report) {
   checkSize(a, problem_);
   checkIndex(o, problem_, "stableGivenStableWithout");
-  return runStability(a, island(a, o), options_.accept_at_rest, report);
+  return runMemoised(a, island(a, o), report);
 }
 
 bool Simulator::stableWithoutGivenStable(const Arrangement& a, int o, StabilityReport* report) {
@@ -420,7 +426,7 @@ bool Simulator::stableWithoutGivenStable(const Arrangement& a, int o, StabilityR
   checkIndex(o, problem_, "stableWithoutGivenStable");
   std::vector<bool> simulated = island(a, o);
   simulated[static_cast<std::size_t>(o)] = false;
-  return runStability(a, simulated, options_.accept_at_rest, report);
+  return runMemoised(a, simulated, report);
 }
 
 double Simulator::restSpeed() const {
@@ -454,6 +460,44 @@ std::vector<bool> Simulator::island(const Arrangement& a, int o) const {
     }
   }
   return in;
+}
+
+namespace {
+
+/// Verdicts kept at most; the memory starts afresh when it is full.
+constexpr std::size_t kMaxVerdicts = 1 << 16;
+
+/// The indices of the simulated objects and the bits of their poses in `a`.
+std::string verdictKey(const Arrangement& a, const std::vector<bool>& simulated) {
+  std::string key;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!simulated[i]) continue;
+    const std::uint32_t index = static_cast<std::uint32_t>(i);
+    key.append(reinterpret_cast<const char*>(&index), sizeof index);
+    // The whole 4x4 matrix (column-major: rotation columns, then the translation).
+    key.append(reinterpret_cast<const char*>(a[i].matrix().data()), 16 * sizeof(double));
+  }
+  return key;
+}
+
+}  // namespace
+
+bool Simulator::runMemoised(const Arrangement& a, const std::vector<bool>& simulated,
+                            StabilityReport* report) {
+  if (!options_.reuse_verdicts) return runStability(a, simulated, options_.accept_at_rest, report);
+  std::string key = verdictKey(a, simulated);
+  if (const auto it = verdicts_.find(key); it != verdicts_.end()) {
+    ++stability_checks_;
+    ++stability_reused_;
+    if (report) *report = it->second.report;
+    return it->second.stable;
+  }
+  Verdict v;
+  v.stable = runStability(a, simulated, options_.accept_at_rest, &v.report);
+  if (verdicts_.size() >= kMaxVerdicts) verdicts_.clear();
+  verdicts_.emplace(std::move(key), v);
+  if (report) *report = v.report;
+  return v.stable;
 }
 
 bool Simulator::runStability(const Arrangement& a, const std::vector<bool>& simulated,

@@ -6,6 +6,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "sast/core/pose.h"
 #include "sast/core/problem.h"
@@ -80,6 +82,12 @@ struct SimulatorOptions {
   /// the moved or removed object (their bounding boxes, obstacles not counted); negative: twice
   /// physics().displacement_tolerance, the least that is exact (docs/simulator.md).
   double island_margin = -1;
+  /// The incremental checks and stableUntilRest() remember their verdicts, keyed by the objects
+  /// they simulate and
+  /// those objects' exact poses, and answer a repeated question from memory: the simulation is
+  /// a function of exactly that (the others are parked, the obstacles fixed), so the memory
+  /// gives the verdict the simulation would give again (docs/simulator.md).
+  bool reuse_verdicts = true;
 };
 
 /// Embedded physics (DART 6.12). One per thread, never shared. Built from a Problem: obstacles are
@@ -113,6 +121,14 @@ class Simulator {
   /// beyond the tolerance, which cannot change the answer). The shortcuts, and what they
   /// assume, are those of stableGivenStableWithout() and stableWithoutGivenStable().
   bool stable(const Arrangement& a, StabilityReport* report = nullptr);
+
+  /// stable() with the early acceptance of options().accept_at_rest and nothing else assumed:
+  /// every object simulated, true once all have rested for options().rest_window (or the settle
+  /// time passed with none beyond the tolerance). The criterion the incremental checks apply to
+  /// every arrangement they accept, for callers that know nothing about `a` (the planner's start
+  /// and goal). It can differ from stable() only for an instability that starts slower than
+  /// restSpeed() (docs/simulator.md).
+  bool stableUntilRest(const Arrangement& a, StabilityReport* report = nullptr);
 
   /// stable(α \ o): the same with object `removed` taken out of the world.
   bool stableWithout(const Arrangement& a, int removed, StabilityReport* report = nullptr);
@@ -154,6 +170,8 @@ class Simulator {
 
   /// Number of stability checks (stable(), stableWithout() and the incremental ones) so far.
   std::size_t stabilityChecks() const { return stability_checks_; }
+  /// Of stabilityChecks(), those answered from memory (options().reuse_verdicts).
+  std::size_t stabilityReused() const { return stability_reused_; }
   /// Number of physics steps all stability checks simulated so far.
   std::size_t stabilitySteps() const { return stability_steps_; }
   /// s of wall clock spent in collisionFree() so far.
@@ -166,6 +184,16 @@ class Simulator {
   /// Simulates the objects i with simulated[i] (the others parked) and judges them.
   bool runStability(const Arrangement& a, const std::vector<bool>& simulated, bool accept_at_rest,
                     StabilityReport* report);
+  /// runStability() with accept_at_rest as the options say (the incremental checks and
+  /// stableUntilRest()): from memory when the same objects at the same poses were simulated
+  /// before with it.
+  bool runMemoised(const Arrangement& a, const std::vector<bool>& simulated,
+                   StabilityReport* report);
+  /// A verdict of runMemoised() and its report.
+  struct Verdict {
+    bool stable = false;
+    StabilityReport report;
+  };
   /// The objects transitively within options().island_margin of object `o` in `a`, o included
   std::vector<bool> island(const Arrangement& a, int o) const;
 
@@ -173,7 +201,10 @@ class Simulator {
   SimulatorOptions options_;
   std::unique_ptr<World> world_;
   std::size_t stability_checks_ = 0;
+  std::size_t stability_reused_ = 0;
   std::size_t stability_steps_ = 0;
+  /// Keyed by the simulated objects' indices and their poses' bits (verdictKey()).
+  std::unordered_map<std::string, Verdict> verdicts_;
   double collision_time_ = 0;
   double stability_time_ = 0;
 };
