@@ -62,7 +62,9 @@ std::vector<std::pair<std::string, double>> profileTimes(const SastProfile& p) {
 }
 
 std::vector<std::pair<std::string, std::size_t>> profileCounts(const SastProfile& p) {
-  return {{"samples", p.samples},
+  return {{"stability_checks", p.stability_checks},
+          {"stability_reused", p.stability_reused},
+          {"samples", p.samples},
           {"sample_rounds", p.sample_rounds},
           {"extends", p.extends},
           {"moves", p.moves},
