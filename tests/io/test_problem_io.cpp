@@ -129,6 +129,23 @@ TEST(ProblemIo, MalformedYaml) {
   expectError("- just\n- a list\n", "top level", "expected a mapping");
 }
 
+// Found by scripts/fuzz: a name with bytes 0xFF loaded, and came back from its own YAML as
+// another name. Text that is not UTF-8 is an error naming the key; UTF-8 names round-trip.
+TEST(ProblemIo, StringsMustBeUtf8) {
+  expectError(edited("name: two-cubes\n", "name: two-cubes\xff\xff\x12\n"), "name",
+              "not valid UTF-8");
+  expectError(edited("{name: c0, shape: box, ", "{name: c\xc0\x80, shape: box, "),
+              "objects[0].name", "not valid UTF-8");  // an overlong NUL
+  expectError(edited("{name: c0, shape: box, ", "{name: c\xed\xa0\x80, shape: box, "),
+              "objects[0].name", "not valid UTF-8");  // a surrogate
+  expectError(edited("name: two-cubes\n", "name: two-cubes\xe2\x82\n"), "name",
+              "not valid UTF-8");  // cut short
+  const Problem p =
+      parseProblem(edited("name: two-cubes\n", "name: w\xc3\xbcrfel \xe2\x9c\x93\n"), "utf8.yaml");
+  EXPECT_EQ(p.name(), "w\xc3\xbcrfel \xe2\x9c\x93");
+  EXPECT_EQ(parseProblem(problemToYaml(p), "utf8.yaml").name(), p.name());
+}
+
 TEST(ProblemIo, TruncatedFile) {
   const std::string text = readText(kFile);
   expectError(text.substr(0, text.find("start:\n  c0")), "start", "missing required key");
