@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sast/motion/trajectory.h"
+
 namespace sast::cli {
 
 /// Exit statuses shared by all subcommands (docs/formats.md).
@@ -57,6 +59,10 @@ void addValidate(CLI::App& app, int& status);
 /// `sast bench FAMILY|PROBLEM... [--trials N] [--timeout S] [--seed N] [--log FILE]
 /// [--summary FILE]`: the paper's experiments.
 void addBench(CLI::App& app, int& status);
+/// The flags of TimingParams' fields on `cmd` (plan, trajectory).
+void addTimingOptions(CLI::App* cmd, TimingParams& params);
+/// `sast trajectory PROBLEM PLAN [-o FILE] [--format F] [--period S]`: exports the timed motion.
+void addTrajectory(CLI::App& app, int& status);
 /// `sast plan PROBLEM [-o PLAN] [--seed N] [--timeout S] [--threads T] [--no-simplify]
 /// [--no-motion-checks] [--html FILE]`: solves a problem with SAST.
 void addPlan(CLI::App& app, int& status);

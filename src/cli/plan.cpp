@@ -15,6 +15,7 @@
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
 #include "sast/io/problem_io.h"
+#include "sast/motion/trajectory.h"
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
 
@@ -35,6 +36,7 @@ struct PlanOptions {
   bool uniform_orientations = false;
   bool exact_checks = false;
   bool json = false;
+  TimingParams timing;
 };
 
 /// `sast plan --json`: the run's summary as one JSON object (docs/formats.md).
@@ -112,6 +114,7 @@ int runPlan(const PlanOptions& opts) {
       fmt::format("{} nodes, {} stability checks, {} motion plans, seed {}", stats.nodes,
                   stats.stability_checks, stats.motion_plans, params.seed);
   if (result.status == SastStatus::Solved) {
+    result.plan.timing = timePlan(problem, result.plan, opts.timing);
     if (!opts.output.empty()) savePlan(result.plan, problem, opts.output);
     if (!opts.html.empty()) saveHtmlView(problem, &result.plan, opts.html);
   }
@@ -124,9 +127,10 @@ int runPlan(const PlanOptions& opts) {
   switch (result.status) {
     case SastStatus::Solved:
       std::cout << fmt::format(
-          "solved {} in {:.1f} s: {} steps ({} before simplification, {:.1f} s), {}{}\n",
+          "solved {} in {:.1f} s: {} steps ({} before simplification, {:.1f} s, {:.1f} s to "
+          "execute), {}{}\n",
           problem.name(), stats.solve_time, stats.length, stats.raw_length, stats.simplify_time,
-          counts, opts.no_motion_checks ? "; motions planned afterwards: feasible" : "");
+          duration(result.plan.timing), counts, opts.no_motion_checks ? "; motions planned afterwards: feasible" : "");
       return kOk;
     case SastStatus::InvalidStart:
     case SastStatus::InvalidGoal:
@@ -183,6 +187,7 @@ void addPlan(CLI::App& app, int& status) {
   cmd->add_flag("--no-motion-checks", opts->no_motion_checks,
                 "the paper's ablation: search without planning TRANSIT/TRANSFER, plan the "
                 "motions of the found plan afterwards and report whether they are feasible");
+  addTimingOptions(cmd, opts->timing);
   cmd->callback([opts, &status] { status = runPlan(*opts); });
 }
 

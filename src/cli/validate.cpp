@@ -78,6 +78,11 @@ void addValidate(CLI::App& app, int& status) {
                   "m: how deep the held object may sink into another body along a transfer")
       ->capture_default_str()
       ->check(range(ValidateParams::kHeldTolerance, " m"));
+  cmd->add_option("--timing-tolerance", p.timing_tolerance,
+                  "rad and rad/s: how closely a timed plan's points follow its paths and each "
+                  "other")
+      ->capture_default_str()
+      ->check(range(ValidateParams::kTimingTolerance, " (rad and rad/s)"));
   cmd->add_flag("--no-execute", opts->no_execute, "skip the replay in the physics simulator");
   cmd->add_flag("--json", opts->json, kJsonHelp);
   cmd->add_option("--execution-speed", p.execution_speed,
@@ -100,6 +105,7 @@ void addValidate(CLI::App& app, int& status) {
     }
     if (r.valid) {
       std::cout << "valid: " << plan.steps.size() << " steps"
+                << (plan.timing.empty() ? "" : ", timed")
                 << (opts->params.execute ? "" : " (not executed)") << "\n";
     } else {
       std::cout << "invalid: " << r.message << "\n";

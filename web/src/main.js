@@ -10,7 +10,7 @@ import { buildPanel } from './panel.js';
 import { objectColor, setPose, setPoseBetween, shapeGeometry } from './shapes.js';
 import css from './viewer.css';
 
-const FRAMES_PER_SECOND = 30;  // playback rate at speed 1
+const FRAMES_PER_SECOND = 30;  // playback rate at speed 1 of a plan without timing
 
 function readScene() {
   const element = document.getElementById('sast-scene');
@@ -70,6 +70,34 @@ class Viewer {
 
   get frameCount() {
     return this.data.frames.length;
+  }
+
+  /// True when every frame has its time (a timed plan): playback then runs in real time.
+  get timed() {
+    if (this.isTimed === undefined) this.isTimed = this.data.frames.every((frame) => typeof frame.t === 'number');
+    return this.isTimed;
+  }
+
+  /// Seconds into the plan at fractional frame x (timed plans).
+  secondsAt(x) {
+    const frames = this.data.frames;
+    const i = Math.min(Math.floor(x), frames.length - 1);
+    if (i >= frames.length - 1) return frames[frames.length - 1].t;
+    return frames[i].t + (x - i) * (frames[i + 1].t - frames[i].t);
+  }
+
+  /// The fractional frame at `seconds` into the plan (timed plans).
+  frameAt(seconds) {
+    const frames = this.data.frames;
+    let lo = 0;
+    let hi = frames.length - 1;
+    if (seconds >= frames[hi].t) return hi;
+    while (hi - lo > 1) {  // frames[lo].t <= seconds < frames[hi].t
+      const mid = (lo + hi) >> 1;
+      if (frames[mid].t <= seconds) lo = mid; else hi = mid;
+    }
+    const span = frames[hi].t - frames[lo].t;
+    return lo + (span > 0 ? (seconds - frames[lo].t) / span : 0);
   }
 
   addLights() {
@@ -251,7 +279,8 @@ class Viewer {
     if (!this.playing) return;
     const dt = this.lastTick === undefined ? 0 : Math.min(0.1, (ms - this.lastTick) / 1000);
     this.lastTick = ms;
-    const t = this.time + dt * FRAMES_PER_SECOND * this.speed;
+    const t = this.timed ? this.frameAt(this.secondsAt(this.time) + dt * this.speed)
+      : this.time + dt * FRAMES_PER_SECOND * this.speed;
     if (t >= this.frameCount - 1) {
       this.setTime(this.frameCount - 1);
       this.pause();
@@ -301,6 +330,8 @@ function main() {
   window.sastViewer = {
     get frameCount() { return viewer.frameCount; },
     get frame() { return viewer.frame; },
+    get timed() { return viewer.timed; },
+    get seconds() { return viewer.timed ? viewer.secondsAt(viewer.time) : null; },
     setFrame: (i) => viewer.setFrame(i),
     play: () => viewer.play(),
     pause: () => viewer.pause(),

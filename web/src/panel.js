@@ -119,6 +119,10 @@ export function buildPanel(viewer) {
       if (key in plan.stats) table.append(el('tr', {}, el('td', {}, label), el('td', {}, format(plan.stats[key]))));
     }
     table.append(el('tr', {}, el('td', {}, 'frames'), el('td', {}, String(viewer.frameCount))));
+    if (viewer.timed) {
+      const seconds = viewer.secondsAt(viewer.frameCount - 1).toFixed(1);
+      table.append(el('tr', {}, el('td', {}, 'execution (real time)'), el('td', {}, `${seconds} s`)));
+    }
     panel.append(el('h2', {}, 'Statistics'), table);
   }
   const objects = el('ul', { class: 'sast-objects' });
@@ -134,7 +138,8 @@ export function buildPanel(viewer) {
   viewer.listeners.push(() => {
     playButton.replaceChildren(icon(viewer.playing ? 'pause' : 'play'));
     slider.value = String(viewer.frame);
-    frameLabel.textContent = `frame ${viewer.frame}/${last} · ${describeFrame(viewer, viewer.frame)}`;
+    const clock = viewer.timed ? ` · ${viewer.secondsAt(viewer.time).toFixed(2)} s` : '';
+    frameLabel.textContent = `frame ${viewer.frame}/${last}${clock} · ${describeFrame(viewer, viewer.frame)}`;
     const step = data.frames[viewer.frame].step;
     if (step !== shownStep) {
       items.forEach((item, k) => item.classList.toggle('current', k === step));

@@ -3,10 +3,13 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "sast/core/joints.h"
 #include "sast/core/pose.h"
+#include "sast/core/trajectory.h"
 
 namespace sast {
 
@@ -30,6 +33,9 @@ struct PlanStats {
   std::size_t motion_plans = 0;
 };
 
+/// The value of one parameter of the run that made a plan: a number, a flag or a name.
+using ParameterValue = std::variant<bool, double, std::string>;
+
 /// A rearrangement plan (docs/formats.md, plan file): arrangements[k] is the world before
 /// steps[k]; arrangements.size() == steps.size() + 1, the last one equals the goal.
 struct Plan {
@@ -40,6 +46,14 @@ struct Plan {
   PlanStats stats;
   std::vector<Arrangement> arrangements;
   std::vector<PlanStep> steps;
+  /// The sast version that made the plan (this one's for a new plan); empty when its file did
+  /// not say (a "sast-plan/1" file).
+  std::string sast_version = SAST_VERSION;
+  /// Every parameter of the run that made the plan, by dotted key ("motion.resolution"), in the
+  /// order written; empty when unknown.
+  std::vector<std::pair<std::string, ParameterValue>> parameters;
+  /// The steps' timed trajectories (timePlan()), one per step, or empty: an untimed plan.
+  std::vector<StepTiming> timing;
 };
 
 }  // namespace sast

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The files: problem YAML, plan JSON, the HTML replay, writing files.
-sast_module(io SOURCES file_io.cpp problem_io.cpp plan_io.cpp html_view.cpp DEPENDS core robot
+sast_module(io SOURCES file_io.cpp problem_io.cpp plan_io.cpp html_view.cpp trajectory_io.cpp DEPENDS core robot
             PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 if(NOT SAST_WITH_VIEWER)

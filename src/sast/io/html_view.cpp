@@ -121,24 +121,58 @@ class FrameWriter {
       const JointVector from = last_;
       const double ratio = (q - from).cwiseAbs().maxCoeff() / max_step;
       const long pieces = ratio > 0 ? stepsUp(ratio) : 0;
-      if (static_cast<double>(size()) + static_cast<double>(pieces) >
-          static_cast<double>(HtmlViewParams::kMaxFrames))
-        throw InputError("plan: the replay would have more than " +
-                         std::to_string(HtmlViewParams::kMaxFrames) + " frames at max_joint_step " +
-                         formatNumber(max_step) + " rad");
+      reserve(pieces, max_step);
       for (long i = 1; i <= pieces; ++i) {
         add(arrangement, step, phase, from + (q - from) * (double(i) / pieces), grasp);
       }
     }
   }
 
+  /// Appends the frames of a timed motion, each with its time "t" (s): every point (but one
+  /// that repeats the last frame) and between points, along their constant-acceleration motion,
+  /// frames at most kFramePeriod apart in which no joint moves more than max_step.
+  void addTimedPath(int arrangement, int step, const char* phase, const TimedPath& points,
+                    double max_step, const Pose* grasp = nullptr) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const TrajectoryPoint& p = points[i];
+      if (i > 0) {
+        const TrajectoryPoint& b = points[i - 1];
+        const double dt = p.time - b.time;
+        const double move = (p.position - b.position).cwiseAbs().maxCoeff();
+        const long pieces = std::max(stepsUp(move / max_step), stepsUp(dt / kFramePeriod));
+        reserve(pieces, max_step);
+        for (long k = 1; k < pieces; ++k) {
+          const double tau = dt * static_cast<double>(k) / static_cast<double>(pieces);
+          add(arrangement, step, phase,
+              b.position + b.velocity * tau + 0.5 * tau * tau * b.acceleration, grasp);
+          frames_.back()["t"] = b.time + tau;
+        }
+      }
+      if (size() > 0 && p.time <= last_time_ && p.position == last_) continue;
+      add(arrangement, step, phase, p.position, grasp);
+      frames_.back()["t"] = last_time_ = p.time;
+    }
+  }
+
+  /// Throws InputError when `pieces` more frames would exceed HtmlViewParams::kMaxFrames.
+  void reserve(long pieces, double max_step) const {
+    if (static_cast<double>(size()) + static_cast<double>(pieces) >
+        static_cast<double>(HtmlViewParams::kMaxFrames))
+      throw InputError("plan: the replay would have more than " +
+                       std::to_string(HtmlViewParams::kMaxFrames) + " frames at max_joint_step " +
+                       formatNumber(max_step) + " rad");
+  }
+
   std::size_t size() const { return frames_.size(); }
   const JointVector& last() const { return last_; }
+  /// s: at most this long between the frames of a timed motion (the viewer interpolates).
+  static constexpr double kFramePeriod = 1.0 / 30;
 
  private:
   Robot& robot_;
   json& frames_;
   JointVector last_;
+  double last_time_ = 0;  ///< s, of the last frame of a timed motion
 };
 
 JointVector toJointVector(const std::vector<double>& v) {
@@ -173,6 +207,17 @@ void checkPlan(const Plan& plan, const Problem& problem, const Robot& robot) {
       }
     }
   }
+  if (!plan.timing.empty() && plan.timing.size() != plan.steps.size())
+    fail("timing", "expected one entry per step");
+  for (std::size_t k = 0; k < plan.timing.size(); ++k)
+    for (const TimedPath* path : {&plan.timing[k].transit, &plan.timing[k].transfer}) {
+      if (path->empty()) fail("timing[" + std::to_string(k) + "]", "a motion without points");
+      for (const TrajectoryPoint& p : *path)
+        for (const JointVector* v : {&p.position, &p.velocity, &p.acceleration})
+          if (v->size() != int(robot.dof()) || !v->allFinite())
+            fail("timing[" + std::to_string(k) + "]",
+                 "expected " + std::to_string(robot.dof()) + " finite values per point");
+    }
 }
 
 /// World axis-aligned bounding box of a shape at a pose.
@@ -262,6 +307,8 @@ std::string sceneJson(const Problem& problem, const Plan* plan, const HtmlViewPa
   }
 
   checkPlan(*plan, problem, robot);
+  const bool timed = !plan->timing.empty();
+  if (timed) scene["frames"][0]["t"] = 0.0;
   json& arrangements = scene["arrangements"] = json::array();
   for (const Arrangement& a : plan->arrangements) arrangements.push_back(arrangementJson(a));
   json steps = json::array();
@@ -269,9 +316,16 @@ std::string sceneJson(const Problem& problem, const Plan* plan, const HtmlViewPa
     const PlanStep& step = plan->steps[k];
     const int s = static_cast<int>(k);
     const std::size_t first = frames.size();
-    frames.addPath(s, s, "transit", step.transit, params.max_joint_step);
+    if (timed)
+      frames.addTimedPath(s, s, "transit", plan->timing[k].transit, params.max_joint_step);
+    else
+      frames.addPath(s, s, "transit", step.transit, params.max_joint_step);
     const std::size_t transfer = frames.size();
-    frames.addPath(s, s, "transfer", step.transfer, params.max_joint_step, &step.grasp);
+    if (timed)
+      frames.addTimedPath(s, s, "transfer", plan->timing[k].transfer, params.max_joint_step,
+                          &step.grasp);
+    else
+      frames.addPath(s, s, "transfer", step.transfer, params.max_joint_step, &step.grasp);
     steps.push_back({{"object", step.object},
                      {"from_on", supportName(problem, plan->arrangements[k], step.object)},
                      {"to_on", supportName(problem, plan->arrangements[k + 1], step.object)},
@@ -279,6 +333,7 @@ std::string sceneJson(const Problem& problem, const Plan* plan, const HtmlViewPa
                      {"transfer_frame", std::min(transfer, frames.size() - 1)}});
   }
   frames.add(static_cast<int>(plan->steps.size()), -1, "goal", frames.last());
+  if (timed) scene["frames"].back()["t"] = duration(plan->timing);
   scene["plan"] = {{"solved", plan->solved},
                    {"seed", plan->seed},
                    {"stats", statsJson(plan->stats)},

@@ -32,9 +32,11 @@ struct HtmlViewParams {
 ///  - plan: null or {solved, seed, stats, steps: [{object, from_on, to_on, frame,
 ///    transfer_frame}]}: from_on / to_on name what the object rests on before / after the step
 ///    (empty if nothing), frame and transfer_frame are where the step's TRANSIT and TRANSFER begin;
-///  - frames: [{arrangement, step, phase, links, held?}]: phase is start, transit, transfer or
+///  - frames: [{arrangement, step, phase, links, held?, t?}]: phase is start, transit, transfer or
 ///    goal; links the world poses of the robot's primitives, flattened; held the world pose of the
-///    held object during a TRANSFER (TCP pose * grasp^-1).
+///    held object during a TRANSFER (TCP pose * grasp^-1); t (a timed plan's frames only) the time
+///    in s, frames then sampled from the timing (at most 1/30 s apart), the arm standing still
+///    while the gripper closes or opens.
 /// Without a plan there are two frames: the start and the goal arrangement, the robot at q_start.
 /// Throws InputError when the plan does not fit the problem (object index, joint vector size,
 /// arrangement count).

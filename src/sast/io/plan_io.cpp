@@ -2,6 +2,7 @@
 #include "sast/io/plan_io.h"
 
 #include <fstream>
+#include <variant>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -16,7 +17,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr const char* kFormat = "sast-plan/1";
+/// The format written; kFormat1's files (without the optional keys added since) are read too.
+constexpr const char* kFormat = "sast-plan/1.1";
+constexpr const char* kFormat1 = "sast-plan/1";
 
 /// How deep objects and arrays may nest in a plan file: the format needs 5 levels.
 constexpr int kMaxDepth = 32;
@@ -29,9 +32,42 @@ Json poseJson(const Pose& p) {
   return Json{{"xyz", {t.x(), t.y(), t.z()}}, {"quat", {q.x(), q.y(), q.z(), q.w()}}};
 }
 
+std::vector<double> values(const JointVector& q) { return {q.data(), q.data() + q.size()}; }
+
 Json pathJson(const JointPath& path) {
   Json j = Json::array();
-  for (const JointVector& q : path) j.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+  for (const JointVector& q : path) j.push_back(values(q));
+  return j;
+}
+
+Json timedPathJson(const TimedPath& path) {
+  Json j = Json::array();
+  for (const TrajectoryPoint& p : path)
+    j.push_back(Json{{"t", p.time},
+                     {"q", values(p.position)},
+                     {"v", values(p.velocity)},
+                     {"a", values(p.acceleration)}});
+  return j;
+}
+
+Json gripperJson(const GripperEvent& e) {
+  return Json{{"start", e.start}, {"end", e.end}, {"width", e.width}};
+}
+
+Json timingJson(const std::vector<StepTiming>& timing) {
+  Json j = Json::array();
+  for (const StepTiming& s : timing)
+    j.push_back(Json{{"transit", timedPathJson(s.transit)},
+                     {"close", gripperJson(s.close)},
+                     {"transfer", timedPathJson(s.transfer)},
+                     {"open", gripperJson(s.open)}});
+  return j;
+}
+
+Json parametersJson(const std::vector<std::pair<std::string, ParameterValue>>& parameters) {
+  Json j = Json::object();
+  for (const auto& [key, value] : parameters)
+    std::visit([&, &key = key](const auto& v) { j[key] = v; }, value);
   return j;
 }
 
@@ -66,10 +102,12 @@ class Reader {
     throw InputError((path_.empty() ? std::string("(top level)") : path_) + ": " + what);
   }
 
-  /// Requires an object whose keys are exactly `keys`.
-  void requireKeys(std::initializer_list<const char*> keys) const {
+  /// Requires an object whose keys are exactly `keys`, besides any of `optional`.
+  void requireKeys(std::initializer_list<const char*> keys,
+                   std::initializer_list<const char*> optional = {}) const {
     if (!node_.is_object()) fail("expected an object");
-    const std::set<std::string> ok(keys.begin(), keys.end());
+    std::set<std::string> ok(keys.begin(), keys.end());
+    ok.insert(optional.begin(), optional.end());
     for (auto it = node_.begin(); it != node_.end(); ++it)
       if (!ok.count(it.key())) child(it.key()).fail("unknown key");
     for (const char* key : keys)
@@ -120,6 +158,13 @@ class Reader {
       fail("expected " + std::to_string(n) + " numbers, got " + std::to_string(v.size()));
     return v;
   }
+  /// A number that is not negative (times, widths).
+  double nonNegative() const {
+    const double v = number();
+    if (!(v >= 0)) fail("must not be negative");
+    return v;
+  }
+  bool has(const char* key) const { return node_.contains(key); }
   const Json& node() const { return node_; }
 
  private:
@@ -159,17 +204,78 @@ Arrangement readArrangement(const Reader& r, const Problem& problem) {
   return a;
 }
 
+JointVector readJoints(const Reader& r, std::size_t dof, double bound);
+
 JointPath readPath(const Reader& r, std::size_t dof) {
   JointPath path;
-  for (const Reader& w : r.elements()) {
-    const std::vector<double> q = w.numbers(dof);
-    for (const double v : q)
-      if (const std::string e = rangeError(v, -limits::kMaxJointValue, limits::kMaxJointValue);
-          !e.empty())
-        w.fail(e);
-    path.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), q.size()));
-  }
+  for (const Reader& w : r.elements()) path.push_back(readJoints(w, dof, limits::kMaxJointValue));
   return path;
+}
+
+JointVector readJoints(const Reader& r, std::size_t dof, double bound) {
+  const std::vector<double> q = r.numbers(dof);
+  for (const double v : q)
+    if (const std::string e = rangeError(v, -bound, bound); !e.empty()) r.fail(e);
+  return Eigen::Map<const Eigen::VectorXd>(q.data(), q.size());
+}
+
+/// Bounds of a timed point's values: far beyond any robot's, small enough to stay finite when
+/// integrated over the longest plan.
+constexpr double kMaxTime = 1e9;          ///< s
+constexpr double kMaxVelocity = 1e3;      ///< rad/s
+constexpr double kMaxAcceleration = 1e6;  ///< rad/s^2
+
+TimedPath readTimedPath(const Reader& r, std::size_t dof) {
+  TimedPath path;
+  for (const Reader& p : r.elements()) {
+    p.requireKeys({"t", "q", "v", "a"});
+    TrajectoryPoint point;
+    point.time = p.child("t").nonNegative();
+    if (point.time > kMaxTime) p.child("t").fail("must be at most " + formatNumber(kMaxTime) + " s");
+    point.position = readJoints(p.child("q"), dof, limits::kMaxJointValue);
+    point.velocity = readJoints(p.child("v"), dof, kMaxVelocity);
+    point.acceleration = readJoints(p.child("a"), dof, kMaxAcceleration);
+    path.push_back(std::move(point));
+  }
+  if (path.empty()) r.fail("expected at least one point");
+  return path;
+}
+
+GripperEvent readGripper(const Reader& r) {
+  r.requireKeys({"start", "end", "width"});
+  GripperEvent e;
+  e.start = r.child("start").nonNegative();
+  e.end = r.child("end").nonNegative();
+  e.width = r.child("width").nonNegative();
+  for (const char* key : {"start", "end"})
+    if (r.child(key).number() > kMaxTime)
+      r.child(key).fail("must be at most " + formatNumber(kMaxTime) + " s");
+  if (e.width > limits::kMaxGripper)
+    r.child("width").fail("must be at most " + formatNumber(limits::kMaxGripper) + " m");
+  return e;
+}
+
+StepTiming readStepTiming(const Reader& r, std::size_t dof) {
+  r.requireKeys({"transit", "close", "transfer", "open"});
+  return {readTimedPath(r.child("transit"), dof), readGripper(r.child("close")),
+          readTimedPath(r.child("transfer"), dof), readGripper(r.child("open"))};
+}
+
+std::vector<std::pair<std::string, ParameterValue>> readParameters(const Reader& r) {
+  if (!r.node().is_object()) r.fail("expected an object of parameter values by name");
+  std::vector<std::pair<std::string, ParameterValue>> parameters;
+  for (auto it = r.node().begin(); it != r.node().end(); ++it) {
+    const Reader v = r.child(it.key());
+    if (v.node().is_boolean())
+      parameters.emplace_back(it.key(), v.boolean());
+    else if (v.node().is_number())
+      parameters.emplace_back(it.key(), v.number());
+    else if (v.node().is_string())
+      parameters.emplace_back(it.key(), v.string());
+    else
+      v.fail("expected a number, true, false or a string");
+  }
+  return parameters;
 }
 
 PlanStats readStats(const Reader& r) {
@@ -189,13 +295,21 @@ PlanStats readStats(const Reader& r) {
 }
 
 Plan readPlan(const Reader& r, const Problem& problem) {
-  r.requireKeys(
-      {"format", "problem", "solved", "seed", "joint_names", "stats", "arrangements", "steps"});
+  if (!r.node().is_object()) r.fail("expected an object");
+  if (!r.has("format")) throw InputError(r.keyPath("format") + ": missing required key");
   const std::string format = r.child("format").string();
-  if (format != kFormat)
+  if (format != kFormat && format != kFormat1)
     r.child("format").fail("unsupported format '" + printable(format) + "' (expected " + kFormat +
-                           ")");
+                           " or " + kFormat1 + ")");
+  const std::initializer_list<const char*> required = {
+      "format", "problem", "solved", "seed", "joint_names", "stats", "arrangements", "steps"};
+  if (format == kFormat1)
+    r.requireKeys(required);
+  else
+    r.requireKeys(required, {"sast_version", "parameters", "timing"});
   Plan plan;
+  plan.sast_version = r.has("sast_version") ? r.child("sast_version").string() : "";
+  if (r.has("parameters")) plan.parameters = readParameters(r.child("parameters"));
   plan.problem = r.child("problem").string();
   plan.solved = r.child("solved").boolean();
   plan.seed = r.child("seed").count();
@@ -222,6 +336,13 @@ Plan readPlan(const Reader& r, const Problem& problem) {
     r.child("arrangements")
         .fail("expected one more arrangement than steps (" + std::to_string(plan.steps.size()) +
               " steps), got " + std::to_string(plan.arrangements.size()));
+  if (r.has("timing")) {
+    const Reader timing = r.child("timing");
+    for (const Reader& s : timing.elements()) plan.timing.push_back(readStepTiming(s, dof));
+    if (plan.timing.size() != plan.steps.size())
+      timing.fail("expected one entry per step (" + std::to_string(plan.steps.size()) +
+                  " steps), got " + std::to_string(plan.timing.size()));
+  }
   return plan;
 }
 
@@ -250,7 +371,7 @@ std::string planToJson(const Plan& plan, const Problem& problem) {
                          {"transit", pathJson(s.transit)},
                          {"transfer", pathJson(s.transfer)}});
   const PlanStats& st = plan.stats;
-  const Json doc{{"format", kFormat},
+  Json doc{{"format", kFormat},
                  {"problem", plan.problem},
                  {"solved", plan.solved},
                  {"seed", plan.seed},
@@ -265,6 +386,14 @@ std::string planToJson(const Plan& plan, const Problem& problem) {
                    {"motion_plans", st.motion_plans}}},
                  {"arrangements", std::move(arrangements)},
                  {"steps", std::move(steps)}};
+  if (!plan.sast_version.empty()) doc["sast_version"] = plan.sast_version;
+  if (!plan.parameters.empty()) doc["parameters"] = parametersJson(plan.parameters);
+  if (!plan.timing.empty()) {
+    if (plan.timing.size() != plan.steps.size())
+      throw InputError("plan: timing: " + std::to_string(plan.timing.size()) + " entries for " +
+                       std::to_string(plan.steps.size()) + " steps");
+    doc["timing"] = timingJson(plan.timing);
+  }
   std::string out;
   emit(doc, 0, out);
   return out + "\n";

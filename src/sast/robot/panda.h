@@ -20,6 +20,12 @@ constexpr std::array<double, kDof> kLower{-2.8973, -1.7628, -2.8973, -3.0718,
                                           -2.8973, -0.0175, -2.8973};
 constexpr std::array<double, kDof> kUpper{2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
 
+/// Joint velocity (rad/s) and acceleration (rad/s^2) limits of the Panda datasheet (Franka
+/// Emika, "Robot and interface specifications": q-dot max and q-double-dot max).
+constexpr std::array<double, kDof> kMaxVelocity{2.1750, 2.1750, 2.1750, 2.1750,
+                                                2.6100, 2.6100, 2.6100};
+constexpr std::array<double, kDof> kMaxAcceleration{15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0};
+
 /// Each finger's travel at the fixed opening the model is built with (the maximum, 4 cm per
 /// finger: 8 cm between the pads).
 constexpr double kFingerTravel = 0.04;

@@ -188,8 +188,16 @@ Robot::Robot(const RobotSpec& spec, RobotParams params) : spec_(spec), params_(p
   joint_names_ = spec_.arm_joints;
   lower_.resize(dof());
   upper_.resize(dof());
+  max_velocity_.resize(dof());
+  max_acceleration_.resize(dof());
   for (std::size_t i = 0; i < dof(); ++i) {
     const auto* d = skel_->getDof(dof_indices_[i]);
+    // DART reads <limit velocity> as the DOF's velocity limits; a missing one is 0 or infinite.
+    const double v = d->getVelocityUpperLimit();
+    max_velocity_[i] = panda_                                 ? panda::kMaxVelocity[i]
+                       : std::isfinite(v) && v > 0 ? v
+                                                   : kDefaultVelocityLimit;
+    max_acceleration_[i] = panda_ ? panda::kMaxAcceleration[i] : kDefaultAccelerationLimit;
     const bool revolute = d->getJoint()->getType() == "RevoluteJoint";
     const double bound = revolute ? kPi : 1.0;
     lower_[i] = std::isfinite(d->getPositionLowerLimit()) ? d->getPositionLowerLimit() : -bound;
@@ -220,6 +228,8 @@ Robot::Robot(const Robot& other)
       joint_names_(other.joint_names_),
       lower_(other.lower_),
       upper_(other.upper_),
+      max_velocity_(other.max_velocity_),
+      max_acceleration_(other.max_acceleration_),
       tcp_link_(other.tcp_link_),
       tcp_offset_(other.tcp_offset_),
       fingers_(other.fingers_),

@@ -31,6 +31,13 @@ struct LinkShape {
   Pose pose = Pose::Identity();  ///< centre of the shape in the world
 };
 
+/// rad/s (m/s): the velocity limit of a URDF arm joint whose <limit velocity> is missing or 0
+/// (MoveIt's default too).
+inline constexpr double kDefaultVelocityLimit = 1.0;
+/// rad/s^2 (m/s^2): the acceleration limit of every URDF arm joint (URDF has no acceleration
+/// limits; MoveIt's default too).
+inline constexpr double kDefaultAccelerationLimit = 1.0;
+
 /// Tuning of the inverse kinematics and the grasp sets; the defaults suit the paper's scenes.
 struct RobotParams {
   /// Panda: number of values of the redundancy parameter q7 tried per IK query (stratified
@@ -89,6 +96,12 @@ class Robot {
   const JointVector& lowerLimits() const { return lower_; }
   /// Upper joint limits (continuous URDF joints: +pi).
   const JointVector& upperLimits() const { return upper_; }
+  /// rad/s (m/s): each arm joint's speed limit (Panda: the datasheet's; URDF: <limit
+  /// velocity>, else kDefaultVelocityLimit).
+  const JointVector& velocityLimits() const { return max_velocity_; }
+  /// rad/s^2 (m/s^2): each arm joint's acceleration limit (Panda: the datasheet's; URDF:
+  /// kDefaultAccelerationLimit).
+  const JointVector& accelerationLimits() const { return max_acceleration_; }
   /// True when q has dof() finite values, each within its limits widened by tol.
   bool withinLimits(const JointVector& q, double tol = 1e-9) const;
   /// The robot's base pose in the world.
@@ -183,6 +196,7 @@ class Robot {
   std::vector<std::string> joint_names_;
   std::vector<std::size_t> dof_indices_;  ///< skeleton DOF index of each arm joint
   JointVector lower_, upper_;
+  JointVector max_velocity_, max_acceleration_;
   std::string tcp_link_;
   dart::dynamics::BodyNode* tcp_body_ = nullptr;
   Pose tcp_offset_ = Pose::Identity();

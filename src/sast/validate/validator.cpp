@@ -63,6 +63,7 @@ class Validator {
     if (auto r = arrangements()) return *r;
     if (auto r = stepObjects()) return *r;
     if (auto r = motions()) return *r;
+    if (auto r = timing()) return *r;
     if (p_.execute) return replayPlan(problem_, robot_, plan_, p_, interrupt_);
     return {};
   }
@@ -94,6 +95,16 @@ class Validator {
             throw InputError(fmt::format("plan: steps[{}]: a waypoint of {} values for {} joints",
                                          k, q.size(), robot_.dof()));
     }
+    if (!plan_.timing.empty() && plan_.timing.size() != plan_.steps.size())
+      throw InputError(fmt::format("plan: timing: {} entries for {} steps", plan_.timing.size(),
+                                   plan_.steps.size()));
+    for (std::size_t k = 0; k < plan_.timing.size(); ++k)
+      for (const TimedPath* path : {&plan_.timing[k].transit, &plan_.timing[k].transfer})
+        for (const TrajectoryPoint& p : *path)
+          for (const JointVector* v : {&p.position, &p.velocity, &p.acceleration})
+            if (static_cast<std::size_t>(v->size()) != robot_.dof())
+              throw InputError(fmt::format("plan: timing[{}]: a point of {} values for {} joints",
+                                           k, v->size(), robot_.dof()));
   }
 
   const std::string& name(int object) const { return problem_.objects()[object].name; }
@@ -290,6 +301,146 @@ class Validator {
     return std::nullopt;
   }
 
+  /// The timing of a timed plan: events in order, each motion within the limits and along its
+  /// path (timingFailure() says what is wrong where).
+  Result timing() {
+    double end = 0;  // of the event before
+    for (std::size_t k = 0; k < plan_.timing.size(); ++k) {
+      const StepTiming& t = plan_.timing[k];
+      const PlanStep& s = plan_.steps[k];
+      const int step = static_cast<int>(k);
+      if (auto r = timedPath(step, Phase::Transit, t.transit, s.transit, end)) return r;
+      if (auto r = gripper(step, "close", t.close, t.transit.back().time)) return r;
+      const double width = robot_.graspWidth(problem_.objects()[s.object].shape, s.grasp);
+      if (std::abs(t.close.width - width) > 1e-6)
+        return timingFailure(
+            step, Phase::Transit, -1,
+            fmt::format("the gripper closes to {:.6g} m, {}'s width between the fingers is {:.6g} m",
+                        t.close.width, name(s.object), width),
+            t.close.width);
+      if (auto r = timedPath(step, Phase::Transfer, t.transfer, s.transfer, t.close.end)) return r;
+      if (auto r = gripper(step, "open", t.open, t.transfer.back().time)) return r;
+      if (t.open.width < t.close.width - 1e-9 || t.open.width > robot_.gripper().max_opening + 1e-9)
+        return timingFailure(
+            step, Phase::Transfer, -1,
+            fmt::format("the gripper opens to {:.6g} m, outside [{:.6g}, {:.6g}] m", t.open.width,
+                        t.close.width, robot_.gripper().max_opening),
+            t.open.width);
+      end = t.open.end;
+    }
+    return std::nullopt;
+  }
+
+  ValidationResult timingFailure(int step, Phase phase, int point, const std::string& what,
+                                 double amount) const {
+    ValidationResult r = failure(
+        Check::Timing, point < 0 ? fmt::format("step {}: {}", step, what)
+                                 : fmt::format("step {} {} point {}: {}", step, phaseName(phase),
+                                               point, what));
+    r.step = step;
+    r.phase = phase;
+    r.waypoint = point;
+    r.amount = amount;
+    return r;
+  }
+
+  /// A gripper event after a motion that ends at `after`.
+  Result gripper(int step, const char* what, const GripperEvent& e, double after) const {
+    if (e.start >= after - p_.timing_tolerance && e.end >= e.start) return std::nullopt;
+    return timingFailure(step, Phase::None, -1,
+                         fmt::format("the gripper's {} runs from {:.6g} s to {:.6g} s, after the "
+                                     "motion ending at {:.6g} s",
+                                     what, e.start, e.end, after),
+                         e.start);
+  }
+
+  /// One timed motion against its path: it starts at rest no earlier than `after`, its times
+  /// never decrease, its velocities and accelerations stay within the robot's limits (the
+  /// velocity is linear between points: its extremes are at the points), each point follows
+  /// from the one before at constant acceleration, the points run through every waypoint in
+  /// order and between them along the straight segment (velocity and acceleration along it).
+  Result timedPath(int step, Phase phase, const TimedPath& points, const JointPath& path,
+                   double after) const {
+    const double tol = p_.timing_tolerance;
+    const std::vector<std::string>& joints = robot_.jointNames();
+    const auto fail = [&](std::size_t i, const std::string& what, double amount) -> Result {
+      return timingFailure(step, phase, static_cast<int>(i), what, amount);
+    };
+    if (points.front().time < after - tol)
+      return fail(0, fmt::format("starts at {:.6g} s, before the event before it ends ({:.6g} s)",
+                                 points.front().time, after),
+                  points.front().time);
+    if (points.front().velocity.cwiseAbs().maxCoeff() > tol ||
+        points.back().velocity.cwiseAbs().maxCoeff() > tol)
+      return fail(points.front().velocity.cwiseAbs().maxCoeff() > tol ? 0 : points.size() - 1,
+                  "a motion starts and ends at rest (velocity 0)", 0);
+    const JointVector& vmax = robot_.velocityLimits();
+    const JointVector& amax = robot_.accelerationLimits();
+    std::size_t w = 0;  // the last waypoint passed
+    if ((points[0].position - path[0]).cwiseAbs().maxCoeff() > tol)
+      return fail(0, "does not start at the path's first waypoint",
+                  (points[0].position - path[0]).cwiseAbs().maxCoeff());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const TrajectoryPoint& p = points[i];
+      for (Eigen::Index j = 0; j < p.velocity.size(); ++j) {
+        if (std::abs(p.velocity[j]) > vmax[j] * (1 + 1e-9))
+          return fail(i, fmt::format("{} moves at {:.6g} rad/s, beyond its limit {:.6g} rad/s",
+                                     joints[j], p.velocity[j], vmax[j]),
+                      p.velocity[j]);
+        if (i + 1 < points.size() && std::abs(p.acceleration[j]) > amax[j] * (1 + 1e-9))
+          return fail(i,
+                      fmt::format("{} accelerates at {:.6g} rad/s^2, beyond its limit {:.6g} "
+                                  "rad/s^2",
+                                  joints[j], p.acceleration[j], amax[j]),
+                      p.acceleration[j]);
+      }
+      if (i == 0) continue;
+      const TrajectoryPoint& b = points[i - 1];
+      const double dt = p.time - b.time;
+      if (!(dt >= 0))
+        return fail(i, fmt::format("at {:.6g} s, before point {} ({:.6g} s)", p.time, i - 1, b.time),
+                    dt);
+      const JointVector q = b.position + b.velocity * dt + 0.5 * dt * dt * b.acceleration;
+      const double off = (q - p.position).cwiseAbs().maxCoeff();
+      const double dv = (b.velocity + b.acceleration * dt - p.velocity).cwiseAbs().maxCoeff();
+      if (off > tol || dv > tol)
+        return fail(i,
+                    fmt::format("is {:.4g} rad and {:.4g} rad/s from where point {} leads at its "
+                                "velocity and acceleration (tolerance {})",
+                                off, dv, i - 1, tol),
+                    std::max(off, dv));
+      // From point i - 1 the arm moves along the segment from waypoint w to w + 1.
+      if (w + 1 >= path.size())
+        return fail(i, "continues past the path's last waypoint",
+                    (p.position - path.back()).cwiseAbs().maxCoeff());
+      const JointVector d = path[w + 1] - path[w];
+      const double length = d.norm();
+      const JointVector u = length > 0 ? JointVector(d / length) : JointVector(d);
+      const double along = std::clamp((p.position - path[w]).dot(u), 0.0, length);
+      const double from_line = (p.position - (path[w] + along * u)).cwiseAbs().maxCoeff();
+      const double v_across = (b.velocity - b.velocity.dot(u) * u).cwiseAbs().maxCoeff();
+      const double a_across = (b.acceleration - b.acceleration.dot(u) * u).cwiseAbs().maxCoeff();
+      if (from_line > tol || v_across > tol * (1 + b.velocity.norm()) ||
+          a_across > tol * (1 + b.acceleration.norm()) || b.velocity.dot(u) < -tol)
+        return fail(i,
+                    fmt::format("leaves the path's segment from waypoint {} to {} ({:.4g} rad "
+                                "away, velocity {:.4g} rad/s and acceleration {:.4g} rad/s^2 "
+                                "across it)",
+                                w, w + 1, from_line, v_across, a_across),
+                    from_line);
+      // Point i reaches waypoint w + 1 when it is there and the next point is no nearer.
+      const auto gap = [&](std::size_t k) {
+        return (points[k].position - path[w + 1]).cwiseAbs().maxCoeff();
+      };
+      if (gap(i) <= tol && (i + 1 == points.size() || gap(i + 1) >= gap(i))) ++w;
+    }
+    if (w + 1 < path.size())
+      return fail(points.size() - 1,
+                  fmt::format("ends before the path's waypoint {} of {}", w + 1, path.size()),
+                  static_cast<double>(w + 1));
+    return std::nullopt;
+  }
+
   /// The TCP at the end of the step's `phase` path against `target` (object pose * grasp).
   Result grasp(int step, Phase phase, const Pose& target, int object) {
     const JointPath& path =
@@ -340,6 +491,8 @@ const char* checkName(Check check) {
       return "path collision";
     case Check::Grasp:
       return "grasp";
+    case Check::Timing:
+      return "timing";
     case Check::Execution:
       return "execution";
     case Check::Interrupted:
@@ -364,6 +517,7 @@ void checkValidateParams(const ValidateParams& p) {
   check(p.resolution, P::kResolution, "resolution", " rad");
   check(p.contact_tolerance, P::kContactTolerance, "contact_tolerance", " m");
   check(p.held_tolerance, P::kHeldTolerance, "held_tolerance", " m");
+  check(p.timing_tolerance, P::kTimingTolerance, "timing_tolerance", "");
   check(p.execution_speed, P::kExecutionSpeed, "execution_speed", " rad/s");
   check(p.execution_tolerance, P::kExecutionTolerance, "execution_tolerance", " m");
 }

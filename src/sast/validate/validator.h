@@ -29,6 +29,9 @@ struct ValidateParams {
   /// m: how deep the held object may sink into another body along a TRANSFER, which starts and
   /// ends with it resting on a support (the motion planner's allowance).
   double held_tolerance = 2e-3;
+  /// rad and rad/s: how closely a timed plan's points follow its paths and each other (the
+  /// position and velocity reached at constant acceleration from the point before).
+  double timing_tolerance = 1e-6;
   /// Whether to replay the plan in the physics simulator after the static checks.
   bool execute = true;
   /// rad/s: speed of the fastest-moving joint in the replay (about the Panda's joint speed limits:
@@ -52,6 +55,7 @@ struct ValidateParams {
   static constexpr Range kResolution{1e-4, 10.0};  ///< above a segment's move: its ends only
   static constexpr Range kContactTolerance{0.0, 0.1};
   static constexpr Range kHeldTolerance{0.0, 0.1};
+  static constexpr Range kTimingTolerance{1e-9, 1.0};
   static constexpr Range kExecutionSpeed{0.1, 100.0};
   static constexpr Range kExecutionTolerance{1e-6, 1.0};
 };
@@ -69,6 +73,9 @@ enum class Check {
   Continuity,            ///< a path starts away from where the arm is, or jumps
   PathCollision,         ///< the arm or the held object collides along a path
   Grasp,                 ///< the pick or place configuration does not put the TCP at the grasp
+  /// The plan's timing (when it has one) exceeds the robot's joint velocity or acceleration
+  /// limits, goes back in time, or does not follow its paths or its own velocities
+  Timing,
   Execution,             ///< replaying the plan in physics moves an object that is not held
   /// Not a verdict: the caller's interrupt flag stopped the checks before they ended (valid is
   /// false, the plan was not judged).
@@ -101,7 +108,8 @@ void checkValidateParams(const ValidateParams& params);
 /// collision-free and stable, the first the start and the last the goal; each step moves exactly
 /// its object from its pose in arrangement k to that in k+1; TRANSIT and TRANSFER waypoints
 /// within the joint limits, continuous, collision-free along their straight segments (the held
-/// object attached to the TCP), the pick and place configurations at the grasp; then (when
+/// object attached to the TCP), the pick and place configurations at the grasp; a timed plan's
+/// timing within the robot's velocity and acceleration limits and along its paths; then (when
 /// params.execute) a replay in physics where no object but the held one may move. Stops at the
 /// first failure. Throws InputError when the plan does not fit the problem (sizes, indices).
 /// `*interrupt` becoming true (Ctrl-C) stops the checks between arrangements, steps and replayed

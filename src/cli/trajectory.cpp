@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `sast trajectory PROBLEM PLAN`: a plan's timed motion for a robot controller.
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "cli/commands.h"
+#include "sast/io/file_io.h"
+#include "sast/io/plan_io.h"
+#include "sast/io/problem_io.h"
+#include "sast/io/trajectory_io.h"
+#include "sast/motion/trajectory.h"
+
+namespace sast::cli {
+
+namespace {
+struct TrajectoryOptions {
+  std::string problem, plan;
+  std::string output;  ///< empty: stdout
+  std::string format = "ros-yaml";
+  TrajectoryExportParams params;
+  TimingParams timing;
+};
+}  // namespace
+
+void addTimingOptions(CLI::App* cmd, TimingParams& p) {
+  using P = TimingParams;
+  cmd->add_option("--velocity-scale", p.velocity_scale,
+                  "fraction of each joint's velocity limit the timed motions use")
+      ->check(inRange(P::kVelocityScale.lo, P::kVelocityScale.hi))
+      ->capture_default_str();
+  cmd->add_option("--acceleration-scale", p.acceleration_scale,
+                  "fraction of each joint's acceleration limit the timed motions use")
+      ->check(inRange(P::kAccelerationScale.lo, P::kAccelerationScale.hi))
+      ->capture_default_str();
+  cmd->add_option("--gripper-time", p.gripper_time,
+                  "s the gripper takes to close or open, the arm standing still")
+      ->check(inRange(P::kGripperTime.lo, P::kGripperTime.hi, " s"))
+      ->capture_default_str();
+}
+
+void addTrajectory(CLI::App& app, int& status) {
+  auto opts = std::make_shared<TrajectoryOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "trajectory",
+      "Write a plan's timed motion (its timing, or one computed with the timing options for an "
+      "untimed plan) as a ROS 2 JointTrajectory (YAML or JSON) or CSV");
+  cmd->add_option("PROBLEM", opts->problem, "problem file (YAML)")->required();
+  cmd->add_option("PLAN", opts->plan, "plan file (JSON)")->required();
+  cmd->add_option("-o,--output", opts->output, "file to write (default: stdout)");
+  cmd->add_option("--format", opts->format, "ros-yaml, ros-json or csv")
+      ->check(CLI::IsMember({"ros-yaml", "ros-json", "csv"}))
+      ->capture_default_str();
+  cmd->add_option("--period", opts->params.period,
+                  "s between samples (0, or at least 0.0001); 0: the timing's own points (exact at constant "
+                  "acceleration between them)")
+      ->check(inRange(0, TrajectoryExportParams::kMaxPeriod, " s"))
+      ->capture_default_str();
+  addTimingOptions(cmd, opts->timing);
+  cmd->callback([opts, &status] {
+    if (!opts->output.empty()) checkOutputPath(opts->output, "--output");
+    const Problem problem = loadProblem(opts->problem);
+    Plan plan = loadPlan(opts->plan, problem);
+    if (plan.timing.empty()) plan.timing = timePlan(problem, plan, opts->timing);
+    const std::string text = opts->format == "csv"
+                                 ? trajectoryToCsv(plan, opts->params)
+                                 : trajectoryToRos(plan, opts->format == "ros-json", opts->params);
+    if (opts->output.empty())
+      std::cout << text;
+    else
+      writeFileAtomically(opts->output, text);
+    status = kOk;
+  });
+}
+
+}  // namespace sast::cli

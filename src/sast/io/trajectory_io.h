@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A timed plan's motion as one joint trajectory, for robot controllers: the shape of a ROS 2
+// trajectory_msgs/JointTrajectory message (YAML or JSON) or CSV (docs/formats.md, "Trajectory
+// export").
+#pragma once
+
+#include <string>
+
+#include "sast/core/plan.h"
+#include "sast/core/trajectory.h"
+
+namespace sast {
+
+/// How a plan's trajectory is exported.
+struct TrajectoryExportParams {
+  /// s: 0 writes the timing's own points (the motion is exact from each point at its constant
+  /// acceleration, and under cubic interpolation of positions and velocities); above 0 samples
+  /// the motion every `period` seconds (and at its end), for controllers that want a fixed rate.
+  double period = 0;
+
+  static constexpr double kMinPeriod = 1e-4;  ///< s, valid range of a non-zero period
+  static constexpr double kMaxPeriod = 10.0;  ///< s
+  /// The most points an export may have: a plan that needs more at `period` is an InputError.
+  static constexpr std::size_t kMaxPoints = 10000000;
+};
+
+/// The whole plan as one trajectory: every motion's points in order (a repeated point at the
+/// same time once), the arm standing still while the gripper closes and opens, or sampled every
+/// params.period. Throws InputError when the plan has no timing or period is out of range.
+TimedPath planTrajectory(const Plan& plan, const TrajectoryExportParams& params = {});
+
+/// m: the gripper's opening at `time` (linear during each close and open event; before the
+/// first, the first step's open width). `plan` must be timed.
+double gripperWidthAt(const Plan& plan, double time);
+
+/// planTrajectory() as a JointTrajectory message (header, joint_names, points with positions,
+/// velocities, accelerations, empty effort and time_from_start {sec, nanosec}), as YAML (`ros2
+/// topic pub` reads it) or, with `json`, as JSON.
+std::string trajectoryToRos(const Plan& plan, bool json, const TrajectoryExportParams& params = {});
+
+/// planTrajectory() as CSV: a header `time,<joint>...,<joint>_velocity...,<joint>_acceleration...,
+/// gripper` and one row per point (s, rad, rad/s, rad/s^2, m).
+std::string trajectoryToCsv(const Plan& plan, const TrajectoryExportParams& params = {});
+
+}  // namespace sast
