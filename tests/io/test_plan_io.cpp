@@ -44,6 +44,25 @@ Plan samplePlan() {
   plan.steps.push_back({0, top_down, {q(0), q(0.1)}, {q(0.1), q(0.2), q(0.3)}});
   plan.steps.push_back({1, top_down, {q(0.3)}, {q(0.3), q(0.4)}});
   plan.steps.push_back({0, top_down, {q(0.4), q(0.5)}, {q(0.5), q(0.6)}});
+  plan.sast_version = "9.8.7";
+  plan.parameters = {{"time_limit", 60.0}, {"motion_checks", true}, {"sampler.orientation", "resting"}};
+  // Timing with distinct values (not a feasible one: the validator's tests judge those).
+  double t = 0;
+  const auto timed = [&](const JointPath& path) {
+    TimedPath points;
+    for (const JointVector& w : path) points.push_back({t += 0.25, w, w * 0.5, w * -0.25});
+    return points;
+  };
+  for (const PlanStep& s : plan.steps) {
+    StepTiming st;
+    st.transit = timed(s.transit);
+    st.close = {t, t + 0.5, 0.05};
+    t += 0.5;
+    st.transfer = timed(s.transfer);
+    st.open = {t, t + 0.5, 0.08};
+    t += 0.5;
+    plan.timing.push_back(st);
+  }
   return plan;
 }
 
@@ -69,6 +88,26 @@ void expectSamePlan(const Plan& a, const Plan& b) {
     EXPECT_EQ(a.steps[k].transit, b.steps[k].transit);
     EXPECT_EQ(a.steps[k].transfer, b.steps[k].transfer);
   }
+  EXPECT_EQ(a.sast_version, b.sast_version);
+  EXPECT_EQ(a.parameters, b.parameters);
+  ASSERT_EQ(a.timing.size(), b.timing.size());
+  for (std::size_t k = 0; k < a.timing.size(); ++k) {
+    const StepTiming &x = a.timing[k], &y = b.timing[k];
+    for (const auto& [p, r] : {std::pair(&x.transit, &y.transit), {&x.transfer, &y.transfer}}) {
+      ASSERT_EQ(p->size(), r->size());
+      for (std::size_t i = 0; i < p->size(); ++i) {
+        EXPECT_EQ((*p)[i].time, (*r)[i].time);
+        EXPECT_EQ((*p)[i].position, (*r)[i].position);
+        EXPECT_EQ((*p)[i].velocity, (*r)[i].velocity);
+        EXPECT_EQ((*p)[i].acceleration, (*r)[i].acceleration);
+      }
+    }
+    for (const auto& [e, f] : {std::pair(x.close, y.close), {x.open, y.open}}) {
+      EXPECT_EQ(e.start, f.start);
+      EXPECT_EQ(e.end, f.end);
+      EXPECT_EQ(e.width, f.width);
+    }
+  }
 }
 
 TEST(PlanIo, RoundTripKeepsEverything) {
@@ -79,7 +118,14 @@ TEST(PlanIo, RoundTripKeepsEverything) {
 
 TEST(PlanIo, WritesTheDocumentedFormat) {
   const Json doc = Json::parse(planToJson(samplePlan(), problem()));
-  EXPECT_EQ(doc["format"], "sast-plan/1");
+  EXPECT_EQ(doc["format"], "sast-plan/1.1");
+  EXPECT_EQ(doc["sast_version"], "9.8.7");
+  EXPECT_EQ(doc["parameters"]["sampler.orientation"], "resting");
+  EXPECT_EQ(doc["parameters"]["motion_checks"], true);
+  EXPECT_EQ(doc["timing"].size(), 3u);
+  EXPECT_EQ(doc["timing"][0]["transit"][1]["t"], 0.5);
+  EXPECT_EQ(doc["timing"][0]["close"]["width"], 0.05);
+  EXPECT_EQ(doc["timing"][0]["transfer"][0]["q"].size(), 7u);
   EXPECT_EQ(doc["problem"], "two-cubes");
   EXPECT_EQ(doc["steps"][1]["object"], "can");
   EXPECT_EQ(doc["steps"][0]["transfer"].size(), 3u);
@@ -252,6 +298,50 @@ TEST(PlanIo, LongNamesAreShortenedInMessages) {
   EXPECT_LT(msg.size(), 300u) << msg;
   EXPECT_NE(msg.find("nnn...nnn"), std::string::npos) << msg;
   EXPECT_NE(msg.find("steps[0].object: no object named"), std::string::npos) << msg;
+}
+
+// "sast-plan/1" files (before timing, version and parameters) load as they did, without them;
+// the keys added in 1.1 are unknown in such a file.
+TEST(PlanIo, ReadsFormatOneWithoutTheNewKeys) {
+  const Plan old = loadPlan(std::string(SAST_TEST_DATA) + "/two_cubes_plan.json", problem());
+  EXPECT_FALSE(old.steps.empty());
+  EXPECT_TRUE(old.timing.empty());
+  EXPECT_TRUE(old.parameters.empty());
+  EXPECT_EQ(old.sast_version, "");
+  const std::string one = edited([](Json& d) {
+    d["format"] = "sast-plan/1";
+    d.erase("timing");
+    d.erase("parameters");
+    d.erase("sast_version");
+  });
+  const Plan p = parsePlan(one, "one.json", problem());
+  EXPECT_TRUE(p.timing.empty());
+  EXPECT_EQ(p.sast_version, "");
+  expectError(edited([](Json& d) { d["format"] = "sast-plan/1"; }), "sast_version", "unknown key");
+  // An untimed 1.1 plan writes no timing key.
+  Plan untimed = samplePlan();
+  untimed.timing.clear();
+  EXPECT_FALSE(Json::parse(planToJson(untimed, problem())).contains("timing"));
+}
+
+TEST(PlanIo, RejectsBadTiming) {
+  expectError(edited([](Json& d) { d["timing"].erase(0); }), "timing", "one entry per step");
+  expectError(edited([](Json& d) { d["timing"][0]["transit"] = Json::array(); }),
+              "timing[0].transit", "at least one point");
+  expectError(edited([](Json& d) { d["timing"][0]["transit"][0]["t"] = -1; }),
+              "timing[0].transit[0].t", "negative");
+  expectError(edited([](Json& d) { d["timing"][1]["transfer"][0]["v"].erase(0); }),
+              "timing[1].transfer[0].v", "expected 7 numbers");
+  expectError(edited([](Json& d) { d["timing"][0]["transfer"][1]["a"][2] = 1e7; }),
+              "timing[0].transfer[1].a", "outside the valid range");
+  expectError(edited([](Json& d) { d["timing"][0]["close"].erase("width"); }),
+              "timing[0].close.width", "missing");
+  expectError(edited([](Json& d) { d["timing"][2]["open"]["speed"] = 1; }),
+              "timing[2].open.speed", "unknown key");
+  expectError(edited([](Json& d) { d["parameters"]["seeds"] = Json::array(); }),
+              "parameters.seeds", "expected a number, true, false or a string");
+  expectError(edited([](Json& d) { d["sast_version"] = 1; }), "sast_version",
+              "expected a string");
 }
 
 }  // namespace

@@ -74,6 +74,10 @@ TimedPath planTrajectory(const Plan& plan, const TrajectoryExportParams& params)
     for (const TimedPath* path : {&s.transit, &s.transfer})
       for (const TrajectoryPoint& p : *path)
         if (all.empty() || p.time > all.back().time) all.push_back(p);
+  if (duration(plan.timing) > all.back().time) {  // the arm at rest while the gripper opens
+    all.push_back(all.back());
+    all.back().time = duration(plan.timing);
+  }
   if (params.period == 0) return all;
   const double end = all.back().time;
   if (end / params.period > static_cast<double>(TrajectoryExportParams::kMaxPoints))

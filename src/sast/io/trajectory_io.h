@@ -25,7 +25,8 @@ struct TrajectoryExportParams {
 };
 
 /// The whole plan as one trajectory: every motion's points in order (a repeated point at the
-/// same time once), the arm standing still while the gripper closes and opens, or sampled every
+/// same time once), the arm standing still while the gripper closes and opens (the last point
+/// when the last opening ends), or sampled every
 /// params.period. Throws InputError when the plan has no timing or period is out of range.
 TimedPath planTrajectory(const Plan& plan, const TrajectoryExportParams& params = {});
 
