@@ -17,6 +17,8 @@
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
 #include "sast/io/problem_io.h"
+#include "sast/io/trajectory_io.h"
+#include "sast/motion/trajectory.h"
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
 #include "sast/problems/generators.h"
@@ -107,6 +109,32 @@ void bindData(py::module_& m) {
       .readwrite("transit", &PlanStep::transit, "joint waypoints, empty hand")
       .readwrite("transfer", &PlanStep::transfer, "joint waypoints, holding the object");
 
+  py::class_<TrajectoryPoint> point(
+      m, "TrajectoryPoint",
+      "A point of a timed motion: from it to the next point the joints move at its constant "
+      "acceleration.");
+  point.def(py::init<>());
+  Fields<TrajectoryPoint>(point, "TrajectoryPoint")
+      .readwrite("time", &TrajectoryPoint::time, "s from the start of the plan")
+      .readwrite("position", &TrajectoryPoint::position, "rad")
+      .readwrite("velocity", &TrajectoryPoint::velocity, "rad/s")
+      .readwrite("acceleration", &TrajectoryPoint::acceleration, "rad/s^2, until the next point");
+  py::class_<GripperEvent> gripper(m, "GripperEvent",
+                                   "The gripper closing or opening, the arm standing still.");
+  gripper.def(py::init<>());
+  Fields<GripperEvent>(gripper, "GripperEvent")
+      .readwrite("start", &GripperEvent::start, "s")
+      .readwrite("end", &GripperEvent::end, "s")
+      .readwrite("width", &GripperEvent::width, "m, the opening at the end");
+  py::class_<StepTiming> timing(m, "StepTiming",
+                                "The timing of one step: transit, close, transfer, open.");
+  timing.def(py::init<>());
+  Fields<StepTiming>(timing, "StepTiming")
+      .readwrite("transit", &StepTiming::transit, "list of TrajectoryPoint")
+      .readwrite("close", &StepTiming::close)
+      .readwrite("transfer", &StepTiming::transfer, "list of TrajectoryPoint")
+      .readwrite("open", &StepTiming::open);
+
   py::class_<Plan> plan(
       m, "Plan",
       "A rearrangement plan (docs/formats.md, plan file): arrangements[k] is the world before "
@@ -141,7 +169,54 @@ void bindData(py::module_& m) {
       .readwrite("joint_names", &Plan::joint_names, "the order of every joint vector's values")
       .readwrite("stats", &Plan::stats)
       .readwrite("arrangements", &Plan::arrangements)
-      .readwrite("steps", &Plan::steps);
+      .readwrite("steps", &Plan::steps)
+      .readwrite("sast_version", &Plan::sast_version,
+                 "the sast version that made the plan (\"\": its file did not say)")
+      .readwrite("parameters", &Plan::parameters,
+                 "every parameter of the run, as (dotted key, value) pairs")
+      .readwrite("timing", &Plan::timing,
+                 "one StepTiming per step (time_plan()), or empty: an untimed plan");
+  plan.def_property_readonly(
+      "duration", [](const Plan& p) { return duration(p.timing); },
+      "s: when the timed plan's last event ends (0 untimed)");
+}
+
+void bindTiming(py::module_& m) {
+  Params<TimingParams>(m, "TimingParams",
+                       "How time_plan() times a plan (`sast plan` / `sast trajectory` flags).")
+      .field("velocity_scale", &TimingParams::velocity_scale,
+             "fraction of each joint's velocity limit used")
+      .field("acceleration_scale", &TimingParams::acceleration_scale,
+             "fraction of each joint's acceleration limit used")
+      .field("gripper_time", &TimingParams::gripper_time, "s to close or open the gripper");
+  m.def(
+      "time_plan",
+      [](const Problem& problem, const Plan& plan, const TimingParams& params,
+         const py::kwargs& kw) {
+        return timePlan(problem, plan, Params<TimingParams>::with(params, kw));
+      },
+      "problem"_a, "plan"_a, "params"_a = TimingParams{},
+      "The plan's timing (a list of StepTiming for Plan.timing): time-optimal along its exact "
+      "paths within the robot's joint velocity and acceleration limits (docs/motion.md).");
+  Params<TrajectoryExportParams>(m, "TrajectoryExportParams",
+                                 "How a timed plan's trajectory is exported.")
+      .field("period", &TrajectoryExportParams::period,
+             "s between samples; 0: the timing's own points");
+  m.def(
+      "trajectory_to_ros",
+      [](const Plan& plan, bool json, const TrajectoryExportParams& params, const py::kwargs& kw) {
+        return trajectoryToRos(plan, json, Params<TrajectoryExportParams>::with(params, kw));
+      },
+      "plan"_a, "json"_a = false, "params"_a = TrajectoryExportParams{},
+      "The timed plan as a ROS 2 trajectory_msgs/JointTrajectory, YAML or JSON text "
+      "(`sast trajectory`).");
+  m.def(
+      "trajectory_to_csv",
+      [](const Plan& plan, const TrajectoryExportParams& params, const py::kwargs& kw) {
+        return trajectoryToCsv(plan, Params<TrajectoryExportParams>::with(params, kw));
+      },
+      "plan"_a, "params"_a = TrajectoryExportParams{},
+      "The timed plan as CSV text (`sast trajectory --format csv`).");
 }
 
 void bindPlanner(py::module_& m) {
@@ -365,6 +440,8 @@ void bindValidate(py::module_& m) {
              "m: penetration of an object that is contact, not collision")
       .field("held_tolerance", &ValidateParams::held_tolerance,
              "m: how deep the held object may sink into another body along a transfer")
+      .field("timing_tolerance", &ValidateParams::timing_tolerance,
+             "rad and rad/s: how closely a timed plan's points follow its paths and each other")
       .field("execute", &ValidateParams::execute,
              "replay the plan in the physics simulator (`--no-execute`: False)")
       .field("execution_speed", &ValidateParams::execution_speed,
@@ -384,6 +461,7 @@ void bindValidate(py::module_& m) {
       .value("Continuity", Check::Continuity)
       .value("PathCollision", Check::PathCollision)
       .value("Grasp", Check::Grasp)
+      .value("Timing", Check::Timing)
       .value("Execution", Check::Execution)
       .value("Interrupted", Check::Interrupted, "not a verdict: stopped before the checks ended");
 
@@ -470,6 +548,7 @@ PYBIND11_MODULE(sast, m) {
   // Bad input (files, values) raises InputError with the message `sast` prints after "error: ".
   py::register_exception<sast::InputError>(m, "InputError", PyExc_ValueError);
   sast::bindData(m);
+  sast::bindTiming(m);
   sast::bindPlanner(m);
   sast::bindValidate(m);
   sast::bindView(m);

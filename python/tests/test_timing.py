@@ -1,0 +1,73 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Timed plans: time_plan() on a real plan, the validator's verdict on it and on a corrupted
+timing, the exports as `sast trajectory` writes them."""
+import json
+
+import pytest
+
+import sast
+from conftest import data, run_sast
+
+
+@pytest.fixture(scope="module")
+def timed(swap2, swap2_solved):
+    plan = swap2_solved.plan
+    plan.timing = sast.time_plan(swap2, plan)
+    return plan
+
+
+def test_time_plan_gives_one_timing_per_step_within_the_limits(swap2, timed):
+    assert len(timed.timing) == len(timed.steps)
+    assert timed.duration == timed.timing[-1].open.end > 0
+    first = timed.timing[0]
+    assert first.transit[0].time == 0 and first.transit[0].velocity == [0.0] * 7
+    assert first.close.start == first.transit[-1].time
+    assert first.close.end - first.close.start == sast.TimingParams().gripper_time
+    assert first.transfer[0].time == first.close.end
+    assert first.close.width == pytest.approx(0.05)  # the cube between the fingers
+    assert sast.validate(swap2, timed, execute=False)
+    slower = sast.time_plan(swap2, timed, velocity_scale=0.5, gripper_time=1.0)
+    assert slower[-1].open.end > timed.duration
+    with pytest.raises(sast.InputError, match="velocity_scale"):
+        sast.time_plan(swap2, timed, velocity_scale=2)
+
+
+def test_the_plan_file_keeps_the_timing_and_the_version(swap2, timed, tmp_path):
+    path = str(tmp_path / "timed.json")
+    timed.save(path, swap2)
+    loaded = sast.Plan.load(path, swap2)
+    assert loaded.sast_version == sast.__version__
+    assert loaded.duration == timed.duration
+    assert json.load(open(path))["format"] == "sast-plan/1.1"
+    assert run_sast("validate", data("planner/swap2.yaml"), path, "--no-execute")[0] == 0
+
+
+def test_corrupted_timing_is_invalid(swap2, timed):
+    plan = sast.Plan.from_json(timed.to_json(swap2), swap2)
+    timing = plan.timing
+    points = timing[0].transfer
+    points[len(points) // 2].velocity = [9.0] * 7
+    timing[0].transfer = points
+    plan.timing = timing
+    verdict = sast.validate(swap2, plan, execute=False)
+    assert not verdict and verdict.check == sast.Check.Timing
+    assert "beyond its limit" in verdict.message
+
+
+@pytest.mark.parametrize("fmt", ["ros-yaml", "ros-json", "csv"])
+def test_exports_are_what_sast_trajectory_writes(swap2, timed, tmp_path, fmt):
+    path = str(tmp_path / "timed.json")
+    timed.save(path, swap2)
+    status, out, err = run_sast("trajectory", data("planner/swap2.yaml"), path, "--format", fmt,
+                                "--period", "0.1")
+    assert status == 0, err
+    params = sast.TrajectoryExportParams(period=0.1)
+    if fmt == "csv":
+        assert sast.trajectory_to_csv(timed, params) == out
+    else:
+        assert sast.trajectory_to_ros(timed, json=fmt == "ros-json", period=0.1) == out
+    if fmt == "ros-json":
+        message = json.loads(out)
+        assert message["joint_names"] == timed.joint_names
+        last = message["points"][-1]["time_from_start"]
+        assert last["sec"] + last["nanosec"] * 1e-9 == pytest.approx(timed.duration, abs=1e-9)
