@@ -16,3 +16,7 @@ endfunction()
 sast_browser_test(view_browser_problem --problem ${SAST_TEST_DATA_DIR}/two_cubes.yaml)
 sast_browser_test(view_browser_plan --problem ${SAST_TEST_DATA_DIR}/two_cubes.yaml
                                     --plan ${SAST_TEST_DATA_DIR}/two_cubes_plan.json)
+# A real plan (`sast plan tests/data/planner/swap2.yaml --seed 1 --threads 1`), timed.
+sast_browser_test(view_browser_timed_plan --problem ${SAST_TEST_DATA_DIR}/planner/swap2.yaml
+                                          --plan ${SAST_TEST_DATA_DIR}/swap2_timed_plan.json
+                                          --timed 1)

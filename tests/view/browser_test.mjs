@@ -4,7 +4,8 @@
 // for the viewer's ready signal and fails on any console error or network request. Screenshots
 // of the first and the last frame must not be blank and must differ where objects moved; the
 // goal ghosts must show; play must advance the frames.
-// Usage: node browser_test.mjs --sast SAST --web WEB_DIR --problem P.yaml [--plan PLAN.json] --out DIR
+// With --timed 1 the plan is timed: its frames must carry times and play advance the clock.
+// Usage: node browser_test.mjs --sast SAST --web WEB_DIR --problem P.yaml [--plan PLAN.json] [--timed 1] --out DIR
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -149,6 +150,22 @@ try {
   const advanced = await page.waitForFunction(() => window.sastViewer.frame > 0, null, { timeout: 120000 })
     .then(() => true, () => false);
   check(advanced, 'play advances the frames');
+
+  if (args.timed) {
+    // A timed plan plays in real time: every frame has its time, never decreasing, and play
+    // advances the clock shown with the frame label.
+    const timing = await page.evaluate(() => {
+      const { data, timed } = window.sastViewer;
+      const times = data.frames.map((f) => f.t);
+      return { timed, increasing: times.every((t, i) => i === 0 || t >= times[i - 1]), end: times[times.length - 1] };
+    });
+    console.log(`timed: ${timing.timed}, ${timing.end.toFixed(2)} s`);
+    check(timing.timed && timing.increasing && timing.end > 1, 'the timed plan\'s frames have increasing times');
+    const clock = await page.waitForFunction(() => window.sastViewer.seconds > 0, null, { timeout: 120000 })
+      .then(() => true, () => false);
+    check(clock, 'play advances the plan\'s clock');
+    check(/ s · /.test(await page.locator('.sast-frame-label').textContent()), 'the frame label shows the time');
+  }
 
   check(errors.length === 0, `no console errors${errors.length ? `: ${errors.join(' | ')}` : ''}`);
   check(requests.length === 0, `no network requests${requests.length ? `: ${requests.join(' ')}` : ''}`);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sast/io/plan_io.h"
 
+#include <algorithm>
 #include <fstream>
 #include <variant>
 #include <limits>
@@ -71,10 +72,13 @@ Json parametersJson(const std::vector<std::pair<std::string, ParameterValue>>& p
   return j;
 }
 
-/// Appends `j` to `out`, on one line when that fits in 100 columns, else one member per line.
+/// Appends `j` to `out`, on one line when that fits in 100 columns or it is an array of numbers
+/// (a joint vector, a pose's xyz or quat), else one member per line.
 void emit(const Json& j, int indent, std::string& out) {
   const std::string flat = j.dump();
-  if (!j.is_structured() || j.empty() || indent + flat.size() <= 100) {
+  const bool numbers =
+      j.is_array() && std::all_of(j.begin(), j.end(), [](const Json& e) { return e.is_number(); });
+  if (!j.is_structured() || j.empty() || numbers || indent + flat.size() <= 100) {
     out += flat;
     return;
   }
