@@ -130,7 +130,8 @@ int runPlan(const PlanOptions& opts) {
           "solved {} in {:.1f} s: {} steps ({} before simplification, {:.1f} s, {:.1f} s to "
           "execute), {}{}\n",
           problem.name(), stats.solve_time, stats.length, stats.raw_length, stats.simplify_time,
-          duration(result.plan.timing), counts, opts.no_motion_checks ? "; motions planned afterwards: feasible" : "");
+          duration(result.plan.timing), counts,
+          opts.no_motion_checks ? "; motions planned afterwards: feasible" : "");
       return kOk;
     case SastStatus::InvalidStart:
     case SastStatus::InvalidGoal:

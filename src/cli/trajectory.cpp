@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `sast trajectory PROBLEM PLAN`: a plan's timed motion for a robot controller.
+#include "sast/motion/trajectory.h"
+
 #include <iostream>
 #include <map>
 #include <memory>
@@ -9,7 +11,6 @@
 #include "sast/io/plan_io.h"
 #include "sast/io/problem_io.h"
 #include "sast/io/trajectory_io.h"
-#include "sast/motion/trajectory.h"
 
 namespace sast::cli {
 
@@ -51,9 +52,10 @@ void addTrajectory(CLI::App& app, int& status) {
   cmd->add_option("--format", opts->format, "ros-yaml, ros-json or csv")
       ->check(CLI::IsMember({"ros-yaml", "ros-json", "csv"}))
       ->capture_default_str();
-  cmd->add_option("--period", opts->params.period,
-                  "s between samples (0, or at least 0.0001); 0: the timing's own points (exact at constant "
-                  "acceleration between them)")
+  cmd->add_option(
+         "--period", opts->params.period,
+         "s between samples (0, or at least 0.0001); 0: the timing's own points (exact at constant "
+         "acceleration between them)")
       ->check(inRange(0, TrajectoryExportParams::kMaxPeriod, " s"))
       ->capture_default_str();
   addTimingOptions(cmd, opts->timing);

@@ -55,8 +55,8 @@ TEST_F(TrajectoryCli, PlanIsTimedValidAndExported) {
   EXPECT_NEAR(last, doc["timing"].back()["open"]["end"].get<double>(), 1e-9);
 
   const std::string csv = file("t.csv");
-  r = sast("trajectory " + kData + "planner/swap2.yaml " + plan + " --format csv --period 0.01 -o " +
-           csv);
+  r = sast("trajectory " + kData + "planner/swap2.yaml " + plan +
+           " --format csv --period 0.01 -o " + csv);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string text = readText(csv);
   EXPECT_EQ(text.rfind("time,panda_joint1,", 0), 0u);
@@ -83,8 +83,8 @@ TEST_F(TrajectoryCli, CorruptedTimingIsInvalid) {
 // A "sast-plan/1" file has no timing: `sast trajectory` times it with the timing options.
 TEST_F(TrajectoryCli, TimesAnUntimedPlan) {
   const std::string plan = kData + "two_cubes_plan.json";
-  const test::CliResult fast = sast("trajectory " + kData + "two_cubes.yaml " + plan +
-                                    " --format ros-json");
+  const test::CliResult fast =
+      sast("trajectory " + kData + "two_cubes.yaml " + plan + " --format ros-json");
   ASSERT_EQ(fast.status, 0) << fast.err;
   const test::CliResult slow = sast("trajectory " + kData + "two_cubes.yaml " + plan +
                                     " --format ros-json --velocity-scale 0.5 --gripper-time 2");
@@ -98,7 +98,8 @@ TEST_F(TrajectoryCli, TimesAnUntimedPlan) {
 }
 
 TEST_F(TrajectoryCli, BadArgumentsAreOneLineErrors) {
-  const std::string args = "trajectory " + kData + "two_cubes.yaml " + kData + "two_cubes_plan.json";
+  const std::string args =
+      "trajectory " + kData + "two_cubes.yaml " + kData + "two_cubes_plan.json";
   const std::string out = " -o " + file("out.yaml");
   for (const auto& [flags, what] : std::vector<std::pair<std::string, std::string>>{
            {"--format xml", "xml"},
@@ -111,8 +112,9 @@ TEST_F(TrajectoryCli, BadArgumentsAreOneLineErrors) {
     const test::CliResult r = sast(args + " " + flags + out);
     EXPECT_EQ(r.status, 2) << flags;
     EXPECT_NE(r.err.find(what), std::string::npos) << flags << ": " << r.err;
-    EXPECT_EQ(r.err.rfind("error: ", 0) == 0 || r.err.find("\nRun with --help") != std::string::npos,
-              true)
+    EXPECT_EQ(
+        r.err.rfind("error: ", 0) == 0 || r.err.find("\nRun with --help") != std::string::npos,
+        true)
         << r.err;
     EXPECT_FALSE(std::filesystem::exists(file("out.yaml"))) << flags;
   }

@@ -45,7 +45,8 @@ Plan samplePlan() {
   plan.steps.push_back({1, top_down, {q(0.3)}, {q(0.3), q(0.4)}});
   plan.steps.push_back({0, top_down, {q(0.4), q(0.5)}, {q(0.5), q(0.6)}});
   plan.sast_version = "9.8.7";
-  plan.parameters = {{"time_limit", 60.0}, {"motion_checks", true}, {"sampler.orientation", "resting"}};
+  plan.parameters = {
+      {"time_limit", 60.0}, {"motion_checks", true}, {"sampler.orientation", "resting"}};
   // Timing with distinct values (not a feasible one: the validator's tests judge those).
   double t = 0;
   const auto timed = [&](const JointPath& path) {
@@ -336,12 +337,11 @@ TEST(PlanIo, RejectsBadTiming) {
               "timing[0].transfer[1].a", "outside the valid range");
   expectError(edited([](Json& d) { d["timing"][0]["close"].erase("width"); }),
               "timing[0].close.width", "missing");
-  expectError(edited([](Json& d) { d["timing"][2]["open"]["speed"] = 1; }),
-              "timing[2].open.speed", "unknown key");
-  expectError(edited([](Json& d) { d["parameters"]["seeds"] = Json::array(); }),
-              "parameters.seeds", "expected a number, true, false or a string");
-  expectError(edited([](Json& d) { d["sast_version"] = 1; }), "sast_version",
-              "expected a string");
+  expectError(edited([](Json& d) { d["timing"][2]["open"]["speed"] = 1; }), "timing[2].open.speed",
+              "unknown key");
+  expectError(edited([](Json& d) { d["parameters"]["seeds"] = Json::array(); }), "parameters.seeds",
+              "expected a number, true, false or a string");
+  expectError(edited([](Json& d) { d["sast_version"] = 1; }), "sast_version", "expected a string");
 }
 
 }  // namespace

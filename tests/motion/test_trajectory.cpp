@@ -36,13 +36,12 @@ void expectConsistent(const TimedPath& p, const JointVector& v, const JointVecto
     if (i == 0) continue;
     const double dt = p[i].time - p[i - 1].time;
     EXPECT_GE(dt, 0) << i;
-    const JointVector q = p[i - 1].position + p[i - 1].velocity * dt +
-                          0.5 * dt * dt * p[i - 1].acceleration;
+    const JointVector q =
+        p[i - 1].position + p[i - 1].velocity * dt + 0.5 * dt * dt * p[i - 1].acceleration;
     EXPECT_LT((q - p[i].position).cwiseAbs().maxCoeff(), 1e-9) << i;
-    EXPECT_LT((p[i - 1].velocity + dt * p[i - 1].acceleration - p[i].velocity)
-                  .cwiseAbs()
-                  .maxCoeff(),
-              1e-9)
+    EXPECT_LT(
+        (p[i - 1].velocity + dt * p[i - 1].acceleration - p[i].velocity).cwiseAbs().maxCoeff(),
+        1e-9)
         << i;
   }
 }
@@ -137,8 +136,8 @@ TEST(TimePath, RandomPandaPathsStayWithinTheLimitsAndOnThePath) {
     const double dt = 1e-3;
     for (double t = dt; t < p.back().time; t += dt) {
       const TrajectoryPoint s = stateAt(p, t);
-      EXPECT_TRUE((s.velocity.cwiseAbs().array() <=
-                   robot.velocityLimits().array() * (1 + 1e-9)).all());
+      EXPECT_TRUE(
+          (s.velocity.cwiseAbs().array() <= robot.velocityLimits().array() * (1 + 1e-9)).all());
       // On one of the path's segments.
       double off = INFINITY;
       for (std::size_t i = 0; i + 1 < path.size(); ++i) {

@@ -50,8 +50,7 @@ TEST(Timing, RealPlanIsValidWithReplayAndAfterItsFile) {
   ASSERT_EQ(plan.timing.size(), plan.steps.size());
   const ValidationResult r = validate(plan, true);
   EXPECT_TRUE(r.valid) << r.message;
-  const Plan loaded =
-      parsePlan(planToJson(plan, problem()), "timed.json", problem());
+  const Plan loaded = parsePlan(planToJson(plan, problem()), "timed.json", problem());
   ASSERT_EQ(loaded.timing.size(), plan.steps.size());
   EXPECT_TRUE(validate(loaded, true).valid);
   // The events follow each other: transit, close, transfer, open.
@@ -82,8 +81,9 @@ TEST(Timing, ScalesSlowTheMotionDown) {
   double peak = 0;
   for (const StepTiming& s : timedPlan().timing)
     for (const TrajectoryPoint& p : s.transit)
-      peak = std::max(peak, (p.acceleration.cwiseAbs().array() /
-                             robot.accelerationLimits().array()).maxCoeff());
+      peak = std::max(
+          peak,
+          (p.acceleration.cwiseAbs().array() / robot.accelerationLimits().array()).maxCoeff());
   EXPECT_NEAR(peak, 1.0, 1e-9);
 }
 

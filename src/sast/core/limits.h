@@ -36,6 +36,11 @@ inline constexpr std::size_t kMaxObstacles = 1000;
 inline constexpr double kMaxSteps = 1e9;
 }  // namespace limits
 
+/// The valid range [lo, hi] of a parameter (ValidateParams, TimingParams).
+struct ValueRange {
+  double lo, hi;
+};
+
 /// `ratio` (a duration over a time step, a distance over a resolution) rounded up to a count of
 /// at least 1 step. Throws std::overflow_error when it exceeds limits::kMaxSteps or is NaN: a
 /// caller that let such values through failed to validate its inputs (a bug, not bad input).

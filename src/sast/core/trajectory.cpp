@@ -6,9 +6,9 @@
 namespace sast {
 
 TrajectoryPoint stateAt(const TimedPath& path, double time) {
-  const auto after = std::upper_bound(
-      path.begin(), path.end(), time,
-      [](double t, const TrajectoryPoint& p) { return t < p.time; });
+  const auto after =
+      std::upper_bound(path.begin(), path.end(), time,
+                       [](double t, const TrajectoryPoint& p) { return t < p.time; });
   if (after == path.begin()) return path.front();
   const TrajectoryPoint& p = *(after - 1);
   if (after == path.end()) return p;

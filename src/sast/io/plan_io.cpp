@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <fstream>
-#include <variant>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <variant>
 
 #include "sast/core/error.h"
 #include "sast/core/limits.h"
@@ -235,7 +235,8 @@ TimedPath readTimedPath(const Reader& r, std::size_t dof) {
     p.requireKeys({"t", "q", "v", "a"});
     TrajectoryPoint point;
     point.time = p.child("t").nonNegative();
-    if (point.time > kMaxTime) p.child("t").fail("must be at most " + formatNumber(kMaxTime) + " s");
+    if (point.time > kMaxTime)
+      p.child("t").fail("must be at most " + formatNumber(kMaxTime) + " s");
     point.position = readJoints(p.child("q"), dof, limits::kMaxJointValue);
     point.velocity = readJoints(p.child("v"), dof, kMaxVelocity);
     point.acceleration = readJoints(p.child("a"), dof, kMaxAcceleration);
@@ -376,20 +377,20 @@ std::string planToJson(const Plan& plan, const Problem& problem) {
                          {"transfer", pathJson(s.transfer)}});
   const PlanStats& st = plan.stats;
   Json doc{{"format", kFormat},
-                 {"problem", plan.problem},
-                 {"solved", plan.solved},
-                 {"seed", plan.seed},
-                 {"joint_names", plan.joint_names},
-                 {"stats",
-                  {{"solve_time", st.solve_time},
-                   {"simplify_time", st.simplify_time},
-                   {"raw_length", st.raw_length},
-                   {"length", st.length},
-                   {"nodes", st.nodes},
-                   {"stability_checks", st.stability_checks},
-                   {"motion_plans", st.motion_plans}}},
-                 {"arrangements", std::move(arrangements)},
-                 {"steps", std::move(steps)}};
+           {"problem", plan.problem},
+           {"solved", plan.solved},
+           {"seed", plan.seed},
+           {"joint_names", plan.joint_names},
+           {"stats",
+            {{"solve_time", st.solve_time},
+             {"simplify_time", st.simplify_time},
+             {"raw_length", st.raw_length},
+             {"length", st.length},
+             {"nodes", st.nodes},
+             {"stability_checks", st.stability_checks},
+             {"motion_plans", st.motion_plans}}},
+           {"arrangements", std::move(arrangements)},
+           {"steps", std::move(steps)}};
   if (!plan.sast_version.empty()) doc["sast_version"] = plan.sast_version;
   if (!plan.parameters.empty()) doc["parameters"] = parametersJson(plan.parameters);
   if (!plan.timing.empty()) {

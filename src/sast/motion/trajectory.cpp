@@ -108,7 +108,8 @@ TimedPath timePath(const JointPath& path, const JointVector& max_velocity,
       const JointVector* waypoint;  ///< nullptr: a switching point
     };
     std::vector<Stop> stops;
-    for (std::size_t k = i + 1; k <= j; ++k) stops.push_back({(path[k] - path[i]).dot(u), &path[k]});
+    for (std::size_t k = i + 1; k <= j; ++k)
+      stops.push_back({(path[k] - path[i]).dot(u), &path[k]});
     for (const double s : {profile.rampLength(), length - profile.rampLength()}) {
       const bool at_waypoint = std::any_of(stops.begin(), stops.end(), [&](const Stop& w) {
         return w.waypoint && std::abs(w.s - s) <= 1e-12 * length;
@@ -122,7 +123,8 @@ TimedPath timePath(const JointPath& path, const JointVector& max_velocity,
     points.back().acceleration = a * u;
     for (const Stop& stop : stops) {
       const double local = stop.waypoint == &path[j] ? profile.duration() : profile.timeAt(stop.s);
-      points.push_back({t + local, stop.waypoint ? *stop.waypoint : JointVector(path[i] + stop.s * u),
+      points.push_back({t + local,
+                        stop.waypoint ? *stop.waypoint : JointVector(path[i] + stop.s * u),
                         profile.speedAt(local) * u, profile.accelerationAfter(local) * u});
     }
     points.back().velocity.setZero();

@@ -3,6 +3,7 @@
 // limits (docs/motion.md, "Timing").
 #pragma once
 
+#include "sast/core/limits.h"
 #include "sast/core/plan.h"
 #include "sast/core/problem.h"
 #include "sast/core/trajectory.h"
@@ -22,12 +23,9 @@ struct TimingParams {
   double gripper_time = 0.5;
 
   /// Valid ranges (docs/formats.md), enforced by timePlan() and the flags.
-  struct Range {
-    double lo, hi;
-  };
-  static constexpr Range kVelocityScale{1e-3, 1.0};
-  static constexpr Range kAccelerationScale{1e-3, 1.0};
-  static constexpr Range kGripperTime{0.0, 60.0};
+  static constexpr ValueRange kVelocityScale{1e-3, 1.0};
+  static constexpr ValueRange kAccelerationScale{1e-3, 1.0};
+  static constexpr ValueRange kGripperTime{0.0, 60.0};
 };
 
 /// Throws InputError naming the first value of `params` outside its TimingParams range.

@@ -194,7 +194,7 @@ Robot::Robot(const RobotSpec& spec, RobotParams params) : spec_(spec), params_(p
     const auto* d = skel_->getDof(dof_indices_[i]);
     // DART reads <limit velocity> as the DOF's velocity limits; a missing one is 0 or infinite.
     const double v = d->getVelocityUpperLimit();
-    max_velocity_[i] = panda_                                 ? panda::kMaxVelocity[i]
+    max_velocity_[i] = panda_                      ? panda::kMaxVelocity[i]
                        : std::isfinite(v) && v > 0 ? v
                                                    : kDefaultVelocityLimit;
     max_acceleration_[i] = panda_ ? panda::kMaxAcceleration[i] : kDefaultAccelerationLimit;

@@ -315,8 +315,9 @@ class Validator {
       if (std::abs(t.close.width - width) > 1e-6)
         return timingFailure(
             step, Phase::Transit, -1,
-            fmt::format("the gripper closes to {:.6g} m, {}'s width between the fingers is {:.6g} m",
-                        t.close.width, name(s.object), width),
+            fmt::format(
+                "the gripper closes to {:.6g} m, {}'s width between the fingers is {:.6g} m",
+                t.close.width, name(s.object), width),
             t.close.width);
       if (auto r = timedPath(step, Phase::Transfer, t.transfer, s.transfer, t.close.end)) return r;
       if (auto r = gripper(step, "open", t.open, t.transfer.back().time)) return r;
@@ -334,9 +335,9 @@ class Validator {
   ValidationResult timingFailure(int step, Phase phase, int point, const std::string& what,
                                  double amount) const {
     ValidationResult r = failure(
-        Check::Timing, point < 0 ? fmt::format("step {}: {}", step, what)
-                                 : fmt::format("step {} {} point {}: {}", step, phaseName(phase),
-                                               point, what));
+        Check::Timing,
+        point < 0 ? fmt::format("step {}: {}", step, what)
+                  : fmt::format("step {} {} point {}: {}", step, phaseName(phase), point, what));
     r.step = step;
     r.phase = phase;
     r.waypoint = point;
@@ -367,8 +368,9 @@ class Validator {
       return timingFailure(step, phase, static_cast<int>(i), what, amount);
     };
     if (points.front().time < after - tol)
-      return fail(0, fmt::format("starts at {:.6g} s, before the event before it ends ({:.6g} s)",
-                                 points.front().time, after),
+      return fail(0,
+                  fmt::format("starts at {:.6g} s, before the event before it ends ({:.6g} s)",
+                              points.front().time, after),
                   points.front().time);
     if (points.front().velocity.cwiseAbs().maxCoeff() > tol ||
         points.back().velocity.cwiseAbs().maxCoeff() > tol)
@@ -384,8 +386,9 @@ class Validator {
       const TrajectoryPoint& p = points[i];
       for (Eigen::Index j = 0; j < p.velocity.size(); ++j) {
         if (std::abs(p.velocity[j]) > vmax[j] * (1 + 1e-9))
-          return fail(i, fmt::format("{} moves at {:.6g} rad/s, beyond its limit {:.6g} rad/s",
-                                     joints[j], p.velocity[j], vmax[j]),
+          return fail(i,
+                      fmt::format("{} moves at {:.6g} rad/s, beyond its limit {:.6g} rad/s",
+                                  joints[j], p.velocity[j], vmax[j]),
                       p.velocity[j]);
         if (i + 1 < points.size() && std::abs(p.acceleration[j]) > amax[j] * (1 + 1e-9))
           return fail(i,
@@ -398,8 +401,8 @@ class Validator {
       const TrajectoryPoint& b = points[i - 1];
       const double dt = p.time - b.time;
       if (!(dt >= 0))
-        return fail(i, fmt::format("at {:.6g} s, before point {} ({:.6g} s)", p.time, i - 1, b.time),
-                    dt);
+        return fail(
+            i, fmt::format("at {:.6g} s, before point {} ({:.6g} s)", p.time, i - 1, b.time), dt);
       const JointVector q = b.position + b.velocity * dt + 0.5 * dt * dt * b.acceleration;
       const double off = (q - p.position).cwiseAbs().maxCoeff();
       const double dv = (b.velocity + b.acceleration * dt - p.velocity).cwiseAbs().maxCoeff();

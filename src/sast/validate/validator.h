@@ -4,6 +4,7 @@
 #include <atomic>
 #include <string>
 
+#include "sast/core/limits.h"
 #include "sast/core/plan.h"
 #include "sast/core/problem.h"
 
@@ -45,9 +46,7 @@ struct ValidateParams {
   /// the `sast validate` flags: each check stays meaningful and its loops bounded (at most
   /// max_joint_step / resolution collision checks per segment, and at most
   /// max_joint_step / (execution_speed * time_step) simulator steps per waypoint).
-  struct Range {
-    double lo, hi;
-  };
+  using Range = ValueRange;
   static constexpr Range kPoseTolerance{1e-9, 1.0};
   static constexpr Range kTcpTolerance{1e-9, 1.0};
   static constexpr Range kJointTolerance{0.0, 1.0};
@@ -76,7 +75,7 @@ enum class Check {
   /// The plan's timing (when it has one) exceeds the robot's joint velocity or acceleration
   /// limits, goes back in time, or does not follow its paths or its own velocities
   Timing,
-  Execution,             ///< replaying the plan in physics moves an object that is not held
+  Execution,  ///< replaying the plan in physics moves an object that is not held
   /// Not a verdict: the caller's interrupt flag stopped the checks before they ended (valid is
   /// false, the plan was not judged).
   Interrupted,
