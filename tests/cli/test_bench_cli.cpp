@@ -75,13 +75,13 @@ TEST_F(BenchCli, ATrialReplaysWithPlanSeed) {
   const CliResult plan =
       sast("plan '" + kSwap + "' --seed 4 --timeout 120 --threads 1 --no-simplify");
   ASSERT_EQ(plan.status, 0) << plan.err;
-  // "solved swap2 in T s: L steps (L before simplification, 0.0 s), N nodes, C stability
-  // checks, M motion plans, seed 4"
+  // "solved swap2 in T s: L steps (L before simplification, 0.0 s, E s to execute), N nodes,
+  // C stability checks, M motion plans, seed 4"
   int steps = 0, raw = 0, nodes = 0, checks = 0, motions = 0;
   const std::size_t colon = plan.out.find(": ");
   ASSERT_NE(colon, std::string::npos) << plan.out;
   ASSERT_EQ(std::sscanf(plan.out.c_str() + colon,
-                        ": %d steps (%d before simplification, %*f s), %d nodes, %d stability "
+                        ": %d steps (%d before simplification, %*f s, %*f s to execute), %d nodes, %d stability "
                         "checks, %d motion plans",
                         &steps, &raw, &nodes, &checks, &motions),
             5)
