@@ -30,58 +30,49 @@ void expectValidPlan(const Problem& problem, const Plan& plan) {
   EXPECT_TRUE(check.valid) << check.message;
 }
 
+/// Solves `problem` with `params` and expects a plan of at least `min_steps` moves that the
+/// validator accepts; the result is returned for the test's own expectations.
+SastResult expectSolved(const Problem& problem, const SastParams& params, std::size_t min_steps) {
+  SastResult result = Sast(problem, params).solve();
+  EXPECT_EQ(result.status, SastStatus::Solved) << result.reason;
+  if (result.status != SastStatus::Solved) return result;
+  EXPECT_GE(result.plan.steps.size(), min_steps);
+  expectValidPlan(problem, result.plan);
+  return result;
+}
+
 TEST(Sast, SwapsTwoCubes) {
   const Problem problem = loadProblem(kData + "swap2.yaml");
-  Sast planner(problem, testParams(1, 120));
-  const SastResult result = planner.solve();
-  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
-  EXPECT_GE(result.plan.steps.size(), 3u);  // a swap needs a third place
+  const SastResult result = expectSolved(problem, testParams(1, 120), 3);  // a third place
   EXPECT_GT(result.plan.stats.nodes, 2);
   EXPECT_GT(result.plan.stats.stability_checks, 0u);
   EXPECT_GT(result.plan.stats.motion_plans, 0u);
   EXPECT_EQ(result.plan.seed, 1u);
-  expectValidPlan(problem, result.plan);
 }
 
 TEST(Sast, ReversesAStackOfThree) {
   const Problem problem = loadProblem(kData + "reverse3.yaml");
-  Sast planner(problem, testParams(2, 300));
-  const SastResult result = planner.solve();
-  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
-  EXPECT_GE(result.plan.steps.size(), 6u);  // the fewest moves that reverse three cubes
-  expectValidPlan(problem, result.plan);
+  expectSolved(problem, testParams(2, 300), 6);  // the fewest moves that reverse three cubes
 }
 
 // A 3 cm plank lying across two cubes, onto the table with the cubes on it: the plank is held
 // by the fingertips above its supports (robot/grasps.cpp), each cube placed on a 3 cm plank.
 TEST(Sast, LaysAPlankOnTheTableWithTheCubesOnIt) {
   const Problem problem = generate("plank", 1);
-  Sast planner(problem, testParams(1, 300));
-  const SastResult result = planner.solve();
-  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
-  EXPECT_GE(result.plan.steps.size(), 3u);  // the plank first, then each cube
-  expectValidPlan(problem, result.plan);
+  expectSolved(problem, testParams(1, 300), 3);  // the plank first, then each cube
 }
 
 // Three cans stacked on each other, rebuilt in reverse order: cans rest on cans (the simulator's
 // cylinders, docs/simulator.md), and are picked from their top and side.
 TEST(Sast, ReversesATowerOfCans) {
   const Problem problem = generate("cans", 1);
-  Sast planner(problem, testParams(1, 300));
-  const SastResult result = planner.solve();
-  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
-  EXPECT_GE(result.plan.steps.size(), 6u);  // the fewest moves that reverse three objects
-  expectValidPlan(problem, result.plan);
+  expectSolved(problem, testParams(1, 300), 6);  // the fewest moves that reverse three objects
 }
 
 // A 2 cm tray carrying a can carrying a cube, moved with its load: unload, move, reload.
 TEST(Sast, MovesATrayCarryingACanCarryingACube) {
   const Problem problem = generate("tray", 1);
-  Sast planner(problem, testParams(1, 300));
-  const SastResult result = planner.solve();
-  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
-  EXPECT_GE(result.plan.steps.size(), 5u);  // cube, can, tray, can, cube
-  expectValidPlan(problem, result.plan);
+  expectSolved(problem, testParams(1, 300), 5);  // cube, can, tray, can, cube
 }
 
 // A can picked upright by its side and set on another can's top: the simplest plan for
@@ -89,9 +80,8 @@ TEST(Sast, MovesATrayCarryingACanCarryingACube) {
 TEST(Sast, PutsACanOnACanInOneMove) {
   const Problem problem = loadProblem(kData + "can_on_can.yaml");
   const SastParams params = testParams(1, 300);
-  const SastResult result = Sast(problem, params).solve();
-  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
-  expectValidPlan(problem, result.plan);
+  const SastResult result = expectSolved(problem, params, 1);
+  ASSERT_EQ(result.status, SastStatus::Solved);
   SimplifyParams simplify;
   simplify.motion = params.motion;
   const Plan plan = PlanSimplifier(problem, simplify).simplify(result.plan, params.seed);
@@ -103,10 +93,7 @@ TEST(Sast, PutsACanOnACanInOneMove) {
 // The goal shows the box on another face than the start: the resting-pose sampler reaches it.
 TEST(Sast, StandsALyingBoxUp) {
   const Problem problem = loadProblem(kData + "standup.yaml");
-  Sast planner(problem, testParams(1, 300));
-  const SastResult result = planner.solve();
-  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
-  expectValidPlan(problem, result.plan);
+  expectSolved(problem, testParams(1, 300), 1);
 }
 
 // The paper's uniform orientations on cubes that declare their symmetry: the goal test, Connect
@@ -117,10 +104,7 @@ TEST(Sast, UniformOrientationsWithSymmetricCubes) {
   const Problem problem(d);
   SastParams params = testParams(2, 300);
   params.sampler.orientation = SampleOrientation::Uniform;
-  Sast planner(problem, params);
-  const SastResult result = planner.solve();
-  ASSERT_EQ(result.status, SastStatus::Solved) << result.reason;
-  expectValidPlan(problem, result.plan);
+  expectSolved(problem, params, 1);
 }
 
 TEST(Sast, WithoutMotionChecksPlansTheMotionsAfterwards) {
