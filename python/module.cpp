@@ -19,6 +19,7 @@
 #include "sast/io/problem_io.h"
 #include "sast/io/trajectory_io.h"
 #include "sast/motion/trajectory.h"
+#include "sast/planner/parameters.h"
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
 #include "sast/problems/generators.h"
@@ -179,6 +180,9 @@ void bindData(py::module_& m) {
   plan.def_property_readonly(
       "duration", [](const Plan& p) { return duration(p.timing); },
       "s: when the timed plan's last event ends (0 untimed)");
+  plan.def("record_parameters", &recordParameters, "values"_a,
+           "Sets (dotted key, value) pairs in `parameters` (run_parameters()): a key already "
+           "there gets the new value, the others are appended.");
 }
 
 void bindTiming(py::module_& m) {
@@ -537,6 +541,18 @@ void bindView(py::module_& m) {
       "The viewer's scene data (JSON text, format sast-view/1).");
 }
 
+void bindParameters(py::module_& m) {
+  const char* doc =
+      "The plan file's `parameters` of a run with these parameters: (dotted key, value) pairs, "
+      "the keys these structs' keywords as they nest (\"motion.resolution\"; SimplifyParams' "
+      "under \"simplify.\", TimingParams' under \"timing.\"), enumerations by name in lower "
+      "case (\"resting\"); not the seed. Sast.solve() and PlanSimplifier.simplify() record "
+      "theirs in the plan; after time_plan(), plan.record_parameters(run_parameters(timing)).";
+  m.def("run_parameters", py::overload_cast<const SastParams&>(&runParameters), "params"_a, doc);
+  m.def("run_parameters", py::overload_cast<const SimplifyParams&>(&runParameters), "params"_a);
+  m.def("run_parameters", py::overload_cast<const TimingParams&>(&runParameters), "params"_a);
+}
+
 }  // namespace
 }  // namespace sast
 
@@ -552,4 +568,5 @@ PYBIND11_MODULE(sast, m) {
   sast::bindPlanner(m);
   sast::bindValidate(m);
   sast::bindView(m);
+  sast::bindParameters(m);
 }

@@ -6,7 +6,7 @@ import json
 import pytest
 
 import sast
-from conftest import data, run_sast
+from conftest import assert_valid, data, run_sast
 
 
 @pytest.fixture(scope="module")
@@ -71,3 +71,50 @@ def test_exports_are_what_sast_trajectory_writes(swap2, timed, tmp_path, fmt):
         assert message["joint_names"] == timed.joint_names
         last = message["points"][-1]["time_from_start"]
         assert last["sec"] + last["nanosec"] * 1e-9 == pytest.approx(timed.duration, abs=1e-9)
+
+
+def flat(params, prefix=""):
+    """A parameter struct's to_dict() by dotted key as the plan file records it: nested structs
+    flattened, enumerations by name in lower case."""
+    out = {}
+    for key, value in params.items():
+        if isinstance(value, dict):
+            out.update(flat(value, prefix + key + "."))
+        else:
+            out[prefix + key] = value.name.lower() if hasattr(value, "name") else value
+    return out
+
+
+def test_the_plan_file_records_every_parameter_of_the_run(swap2, tmp_path):
+    params = sast.SastParams(seed=1, time_limit=120, sampler={"queue_size": 3})
+    result = sast.Sast(swap2, params).solve()
+    assert result.status == sast.SastStatus.Solved, result.reason
+    searched = dict(result.plan.parameters)
+    assert searched["sampler.queue_size"] == 3 and "simplify.attempts" not in searched
+    simplify = sast.SimplifyParams(attempts=3, time_limit=60, motion=params.motion)
+    plan, _ = sast.PlanSimplifier(swap2, simplify).simplify(result.plan, seed=params.seed)
+    timing = sast.TimingParams(velocity_scale=0.5, gripper_time=0.25)
+    plan.timing = sast.time_plan(swap2, plan, timing)
+    plan.record_parameters(sast.run_parameters(timing))
+    assert_valid(swap2, plan)
+    path = str(tmp_path / "plan.json")
+    plan.save(path, swap2)
+
+    loaded = sast.Plan.load(path, swap2)
+    expected = flat(params.to_dict())
+    del expected["seed"]  # the plan's own `seed`
+    expected.update(flat(simplify.to_dict(), "simplify."))
+    expected.update(flat(timing.to_dict(), "timing."))
+    # Every field of the structs, in their order, with the values passed (the non-default
+    # ones included) and their types: integers stay integers.
+    assert loaded.parameters == list(expected.items())
+    assert [type(v) for _, v in loaded.parameters] == [type(v) for v in expected.values()]
+    assert loaded.sast_version == sast.__version__
+    written = json.load(open(path))["parameters"]
+    assert written["sampler.queue_size"] == 3 and written["simplify.attempts"] == 3
+    assert written["timing.velocity_scale"] == 0.5 and written["motion.collision_model"] == "capsules"
+    assert sast.run_parameters(params) == result.plan.parameters
+    # Recording again replaces in place.
+    plan.record_parameters(sast.run_parameters(sast.TimingParams()))
+    assert dict(plan.parameters)["timing.velocity_scale"] == 1.0
+    assert len(plan.parameters) == len(expected)

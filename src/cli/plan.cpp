@@ -16,6 +16,7 @@
 #include "sast/io/plan_io.h"
 #include "sast/io/problem_io.h"
 #include "sast/motion/trajectory.h"
+#include "sast/planner/parameters.h"
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
 
@@ -47,9 +48,9 @@ nlohmann::json summaryJson(const PlanOptions& opts, const Problem& problem,
   nlohmann::json times = nlohmann::json::object(), counts = nlohmann::json::object();
   for (const auto& [name, value] : profileTimes(result.profile)) times[name] = value;
   for (const auto& [name, value] : profileCounts(result.profile)) counts[name] = value;
-  const auto path = [&](const std::string& p) {
-    return solved && !p.empty() ? nlohmann::json(p) : nlohmann::json(nullptr);
-  };
+  const nlohmann::json null(nullptr);
+  const auto ifSolved = [&](const nlohmann::json& v) { return solved ? v : null; };
+  const auto path = [&](const std::string& p) { return p.empty() ? null : ifSolved(p); };
   return {{"problem", problem.name()},
           {"status", statusName(result.status)},
           {"reason", result.reason},
@@ -57,7 +58,8 @@ nlohmann::json summaryJson(const PlanOptions& opts, const Problem& problem,
           {"solve_time", stats.solve_time},
           {"simplify_time", stats.simplify_time},
           {"raw_length", stats.raw_length},
-          {"length", solved ? nlohmann::json(stats.length) : nlohmann::json(nullptr)},
+          {"length", ifSolved(stats.length)},
+          {"duration", ifSolved(duration(result.plan.timing))},
           {"nodes", stats.nodes},
           {"stability_checks", stats.stability_checks},
           {"motion_plans", stats.motion_plans},
@@ -115,6 +117,7 @@ int runPlan(const PlanOptions& opts) {
                   stats.stability_checks, stats.motion_plans, params.seed);
   if (result.status == SastStatus::Solved) {
     result.plan.timing = timePlan(problem, result.plan, opts.timing);
+    recordParameters(result.plan, runParameters(opts.timing));
     if (!opts.output.empty()) savePlan(result.plan, problem, opts.output);
     if (!opts.html.empty()) saveHtmlView(problem, &result.plan, opts.html);
   }

@@ -6,11 +6,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "sast/core/trajectory.h"
 #include "sast/io/plan_io.h"
 #include "sast/io/problem_io.h"
+#include "sast/planner/parameters.h"
 #include "sast/validate/validator.h"
 
 namespace sast {
@@ -104,6 +107,59 @@ TEST_F(PlanCli, SimplifyTimeKeepsTheBestPlanSoFarAndProfilesTheSimplification) {
   EXPECT_EQ(plan(kData + "swap2.yaml --simplify-time -1"), 2) << out;
 }
 
+// The plan file records the sast version and every parameter of the run, the flags' values
+// (defaults or not) under the parameter structs' field names.
+TEST_F(PlanCli, ThePlanFileRecordsTheVersionAndEveryParameterOfTheRun) {
+  const std::string plan_file = path("plan.json");
+  ASSERT_EQ(plan(kData +
+                 "swap2.yaml --seed 3 --threads 1 --timeout 90 --simplify-time 45 "
+                 "--velocity-scale 0.5 --gripper-time 0.25 -o " +
+                 plan_file),
+            0)
+      << out;
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  const Plan p = loadPlan(plan_file, problem);
+  const ValidationResult verdict = validatePlan(problem, p);
+  ASSERT_TRUE(verdict.valid) << verdict.message;
+  EXPECT_EQ(p.sast_version, SAST_VERSION);
+  EXPECT_EQ(p.seed, 3u);
+
+  SastParams search;
+  search.time_limit = 90;
+  SimplifyParams simplify;
+  simplify.motion = search.motion;
+  simplify.time_limit = 45;
+  TimingParams timing;
+  timing.velocity_scale = 0.5;
+  timing.gripper_time = 0.25;
+  RunParameters expected = runParameters(search);
+  for (const RunParameters& more : {runParameters(simplify), runParameters(timing)})
+    expected.insert(expected.end(), more.begin(), more.end());
+  EXPECT_EQ(p.parameters, expected);
+  const std::map<std::string, ParameterValue> m(p.parameters.begin(), p.parameters.end());
+  EXPECT_EQ(m.at("time_limit"), ParameterValue(90.0));
+  EXPECT_EQ(m.at("sampler.threads"), ParameterValue(std::int64_t{1}));
+  EXPECT_EQ(m.at("simplify.time_limit"), ParameterValue(45.0));
+  EXPECT_EQ(m.at("timing.velocity_scale"), ParameterValue(0.5));
+  EXPECT_EQ(m.at("timing.acceleration_scale"), ParameterValue(1.0));
+  EXPECT_EQ(m.at("timing.gripper_time"), ParameterValue(0.25));
+  EXPECT_EQ(m.at("motion_checks"), ParameterValue(true));
+
+  // --no-simplify: no simplification parameters; the flags that set enumerations by name.
+  ASSERT_EQ(
+      plan(kData + "swap2.yaml --seed 3 --threads 1 --no-simplify --exact-checks -o " + plan_file),
+      0)
+      << out;
+  const Plan raw = loadPlan(plan_file, problem);
+  const ValidationResult raw_verdict = validatePlan(problem, raw);
+  ASSERT_TRUE(raw_verdict.valid) << raw_verdict.message;
+  const std::map<std::string, ParameterValue> r(raw.parameters.begin(), raw.parameters.end());
+  EXPECT_EQ(r.at("motion.collision_model"), ParameterValue(std::string("exact")));
+  EXPECT_EQ(r.at("timing.velocity_scale"), ParameterValue(1.0));
+  EXPECT_EQ(r.count("simplify.time_limit"), 0u);
+  EXPECT_EQ(r.size(), runParameters(SastParams{}).size() + runParameters(TimingParams{}).size());
+}
+
 TEST_F(PlanCli, JsonSummarisesTheRunAndQuietKeepsStderrEmpty) {
   const std::string plan_file = path("plan.json");
   ASSERT_EQ(plan(kData + "swap2.yaml --seed 1 --threads 1 --json -q -o " + plan_file), 0) << out;
@@ -116,6 +172,10 @@ TEST_F(PlanCli, JsonSummarisesTheRunAndQuietKeepsStderrEmpty) {
   EXPECT_EQ(j.at("seed"), 1);
   EXPECT_EQ(j.at("length"), p.steps.size());
   EXPECT_EQ(j.at("raw_length"), p.stats.raw_length);
+  // The time the timed plan takes to execute: when its last event (the last opening) ends.
+  EXPECT_GT(j.at("duration").get<double>(), 0.0);
+  EXPECT_EQ(j.at("duration").get<double>(), duration(p.timing));
+  EXPECT_EQ(j.at("duration").get<double>(), p.timing.back().open.end);
   EXPECT_EQ(j.at("nodes"), p.stats.nodes);
   EXPECT_EQ(j.at("plan_file"), plan_file);
   EXPECT_TRUE(j.at("html_file").is_null());
@@ -129,6 +189,7 @@ TEST_F(PlanCli, JsonSummarisesTheRunAndQuietKeepsStderrEmpty) {
   const nlohmann::json none = nlohmann::json::parse(out);
   EXPECT_EQ(none.at("status"), "timeout");
   EXPECT_TRUE(none.at("length").is_null());
+  EXPECT_TRUE(none.at("duration").is_null());
   EXPECT_TRUE(none.at("plan_file").is_null());
   EXPECT_FALSE(fs::exists(path("none.json")));
 }

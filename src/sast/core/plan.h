@@ -33,8 +33,12 @@ struct PlanStats {
   std::size_t motion_plans = 0;
 };
 
-/// The value of one parameter of the run that made a plan: a number, a flag or a name.
-using ParameterValue = std::variant<bool, double, std::string>;
+/// The value of one parameter of the run that made a plan: a flag, an integer, a real number or
+/// a name.
+using ParameterValue = std::variant<bool, std::int64_t, double, std::string>;
+
+/// Parameters by dotted key ("motion.resolution"), in order.
+using RunParameters = std::vector<std::pair<std::string, ParameterValue>>;
 
 /// A rearrangement plan (docs/formats.md, plan file): arrangements[k] is the world before
 /// steps[k]; arrangements.size() == steps.size() + 1, the last one equals the goal.
@@ -50,8 +54,8 @@ struct Plan {
   /// not say (a "sast-plan/1" file).
   std::string sast_version = SAST_VERSION;
   /// Every parameter of the run that made the plan, by dotted key ("motion.resolution"), in the
-  /// order written; empty when unknown.
-  std::vector<std::pair<std::string, ParameterValue>> parameters;
+  /// order written (runParameters(), planner/parameters.h); empty when unknown.
+  RunParameters parameters;
   /// The steps' timed trajectories (timePlan()), one per step, or empty: an untimed plan.
   std::vector<StepTiming> timing;
 };

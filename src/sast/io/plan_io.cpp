@@ -65,7 +65,7 @@ Json timingJson(const std::vector<StepTiming>& timing) {
   return j;
 }
 
-Json parametersJson(const std::vector<std::pair<std::string, ParameterValue>>& parameters) {
+Json parametersJson(const RunParameters& parameters) {
   Json j = Json::object();
   for (const auto& [key, value] : parameters)
     std::visit([&, &key = key](const auto& v) { j[key] = v; }, value);
@@ -266,16 +266,24 @@ StepTiming readStepTiming(const Reader& r, std::size_t dof) {
           readTimedPath(r.child("transfer"), dof), readGripper(r.child("open"))};
 }
 
-std::vector<std::pair<std::string, ParameterValue>> readParameters(const Reader& r) {
+/// Integers (written without a fraction or exponent) that fit std::int64_t as integers, other
+/// numbers as real numbers: what was written reads back as it was.
+RunParameters readParameters(const Reader& r) {
   if (!r.node().is_object()) r.fail("expected an object of parameter values by name");
-  std::vector<std::pair<std::string, ParameterValue>> parameters;
+  RunParameters parameters;
   for (auto it = r.node().begin(); it != r.node().end(); ++it) {
     const Reader v = r.child(it.key());
-    if (v.node().is_boolean())
+    const Json& n = v.node();
+    if (n.is_boolean())
       parameters.emplace_back(it.key(), v.boolean());
-    else if (v.node().is_number())
+    else if (n.is_number_integer() &&
+             !(n.is_number_unsigned() &&
+               n.get<std::uint64_t>() >
+                   static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())))
+      parameters.emplace_back(it.key(), n.get<std::int64_t>());
+    else if (n.is_number())
       parameters.emplace_back(it.key(), v.number());
-    else if (v.node().is_string())
+    else if (n.is_string())
       parameters.emplace_back(it.key(), v.string());
     else
       v.fail("expected a number, true, false or a string");

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "sast/core/stopwatch.h"
+#include "sast/planner/parameters.h"
 
 namespace sast {
 
@@ -370,6 +371,7 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
     result.reason = std::move(reason);
     plan.problem = problem_.name();
     plan.seed = params_.seed;
+    plan.parameters = runParameters(params_);
     plan.joint_names = motion_.robot().jointNames();
     plan.solved = status == SastStatus::Solved;
     plan.stats.solve_time = now() - started_;

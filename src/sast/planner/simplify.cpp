@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "sast/planner/parameters.h"
 #include "sast/planner/sampler.h"
 
 namespace sast {
@@ -391,6 +392,7 @@ Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyRepo
   report_.stability_steps = sim_.stabilitySteps() - steps;
   cur.stats.length = static_cast<int>(cur.steps.size());
   cur.stats.simplify_time = report_.time;
+  recordParameters(cur, runParameters(params_));
   if (report != nullptr) *report = report_;
   return cur;
 }

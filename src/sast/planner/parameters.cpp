@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "sast/planner/parameters.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+
+namespace sast {
+namespace {
+
+/// `out` with one entry per parameter, each key prefixed by `prefix`.
+class Recorder {
+ public:
+  Recorder(RunParameters& out, std::string prefix) : out_(out), prefix_(std::move(prefix)) {}
+
+  void flag(const char* key, bool value) { out_.emplace_back(prefix_ + key, value); }
+  void integer(const char* key, std::int64_t value) { out_.emplace_back(prefix_ + key, value); }
+  void real(const char* key, double value) { out_.emplace_back(prefix_ + key, value); }
+  void name(const char* key, const char* value) {
+    out_.emplace_back(prefix_ + key, std::string(value));
+  }
+  Recorder nested(const char* key) const { return Recorder(out_, prefix_ + key + "."); }
+
+ private:
+  RunParameters& out_;
+  std::string prefix_;
+};
+
+const char* orientationName(SampleOrientation o) {
+  return o == SampleOrientation::Uniform ? "uniform" : "resting";
+}
+
+const char* collisionModelName(CollisionModel m) {
+  return m == CollisionModel::Exact ? "exact" : "capsules";
+}
+
+void record(Recorder r, const MotionParams& m) {
+  r.real("transit_timeout", m.transit_timeout);
+  r.real("transfer_timeout", m.transfer_timeout);
+  r.real("resolution", m.resolution);
+  r.real("waypoint_step", m.waypoint_step);
+  r.real("held_tolerance", m.held_tolerance);
+  r.real("approach_distance", m.approach_distance);
+  r.real("lift_distance", m.lift_distance);
+  r.real("straight_step", m.straight_step);
+  r.real("straight_tolerance", m.straight_tolerance);
+  r.integer("grasp_attempts", m.grasp_attempts);
+  r.integer("ik_solutions", m.ik_solutions);
+  r.flag("shortcut", m.shortcut);
+  r.name("collision_model", collisionModelName(m.collision_model));
+}
+
+void record(Recorder r, const SamplerParams& s) {
+  r.integer("threads", s.threads);
+  r.name("orientation", orientationName(s.orientation));
+  r.real("reference_share", s.reference_share);
+  r.real("uniform_share", s.uniform_share);
+  r.real("settle_time", s.settle_time);
+  r.integer("pose_attempts", s.pose_attempts);
+  r.integer("queue_size", static_cast<std::int64_t>(s.queue_size));
+}
+
+void record(Recorder r, const SastParams& search) {
+  r.real("time_limit", search.time_limit);
+  record(r.nested("motion"), search.motion);
+  record(r.nested("sampler"), search.sampler);
+  r.flag("motion_checks", search.motion_checks);
+  r.integer("move_attempts", search.move_attempts);
+}
+
+void record(Recorder r, const SimplifyParams& simplify) {
+  r.integer("attempts", simplify.attempts);
+  r.real("time_limit", simplify.time_limit);
+  record(r.nested("motion"), simplify.motion);
+}
+
+void record(Recorder r, const TimingParams& timing) {
+  r.real("velocity_scale", timing.velocity_scale);
+  r.real("acceleration_scale", timing.acceleration_scale);
+  r.real("gripper_time", timing.gripper_time);
+}
+
+/// record() of `params` with its keys under `prefix`.
+template <class Params>
+RunParameters recorded(const Params& params, const char* prefix) {
+  RunParameters out;
+  record(Recorder(out, prefix), params);
+  return out;
+}
+
+}  // namespace
+
+RunParameters runParameters(const SastParams& search) { return recorded(search, ""); }
+
+RunParameters runParameters(const SimplifyParams& simplify) {
+  return recorded(simplify, "simplify.");
+}
+
+RunParameters runParameters(const TimingParams& timing) { return recorded(timing, "timing."); }
+
+void recordParameters(Plan& plan, const RunParameters& values) {
+  for (const auto& [key, value] : values) {
+    const auto same = [&key = key](const auto& p) { return p.first == key; };
+    const auto it = std::find_if(plan.parameters.begin(), plan.parameters.end(), same);
+    if (it != plan.parameters.end())
+      it->second = value;
+    else
+      plan.parameters.emplace_back(key, value);
+  }
+}
+
+}  // namespace sast
