@@ -5,6 +5,8 @@
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include <optional>
 #include <string>
@@ -23,6 +25,7 @@
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
 #include "sast/problems/generators.h"
+#include "sast/validate/problem_check.h"
 #include "sast/validate/validator.h"
 
 namespace py = pybind11;
@@ -34,6 +37,20 @@ using sast::python::Params;
 
 namespace sast {
 namespace {
+
+/// spdlog's name of `level` ("warning").
+std::string levelName(spdlog::level::level_enum level) {
+  const auto name = spdlog::level::to_string_view(level);
+  return std::string(name.data(), name.size());
+}
+
+/// spdlog's level names, comma-separated.
+std::string logLevelNames() {
+  std::string out;
+  for (int l = spdlog::level::trace; l < spdlog::level::n_levels; ++l)
+    out += (out.empty() ? "" : ", ") + levelName(static_cast<spdlog::level::level_enum>(l));
+  return out;
+}
 
 void bindData(py::module_& m) {
   py::class_<Problem>(m, "Problem",
@@ -512,6 +529,89 @@ void bindValidate(py::module_& m) {
       "its fields as keywords. Ctrl-C stops it and raises KeyboardInterrupt.");
 }
 
+void bindCheck(py::module_& m) {
+  py::class_<CollisionReport> collision(m, "CollisionReport", "The deepest colliding pair.");
+  Fields<CollisionReport>(collision, "CollisionReport")
+      .readonly("a", &CollisionReport::a, "a body's name (object or obstacle)")
+      .readonly("b", &CollisionReport::b, "the other body's name")
+      .readonly("depth", &CollisionReport::depth, "m, penetration");
+  py::class_<StabilityReport> moved(m, "StabilityReport",
+                                    "The object that moved most in a stability check.");
+  Fields<StabilityReport>(moved, "StabilityReport")
+      .readonly("object", &StabilityReport::object, "index into Problem.object_names; -1: none")
+      .readonly("displacement", &StabilityReport::displacement, "m");
+
+  py::class_<ArrangementVerdict> arrangement(
+      m, "ArrangementVerdict",
+      "check()'s verdict on one arrangement: collision-free, then (only when it is) stable. "
+      "True when valid.");
+  Fields<ArrangementVerdict>(arrangement, "ArrangementVerdict")
+      .readonly("collision_free", &ArrangementVerdict::collision_free)
+      .readonly("collision", &ArrangementVerdict::collision,
+                "when not collision_free: the deepest colliding pair (CollisionReport)")
+      .readonly("stable", &ArrangementVerdict::stable)
+      .readonly("moved", &ArrangementVerdict::moved,
+                "when not stable: the object that moved most and how far (StabilityReport)")
+      .readonly("tolerance", &ArrangementVerdict::tolerance,
+                "m, the problem's physics.displacement_tolerance")
+      .readonly("message", &ArrangementVerdict::message,
+                "\"valid\" or \"invalid: \" and why, the line `sast check` prints");
+  arrangement.def_property_readonly("valid", &ArrangementVerdict::valid)
+      .def("__bool__", &ArrangementVerdict::valid)
+      .def("__repr__", [](const ArrangementVerdict& v) {
+        return "<sast.ArrangementVerdict " + v.message + ">";
+      });
+
+  py::class_<ProblemVerdict> problem(m, "ProblemVerdict",
+                                     "check()'s verdicts on the start and the goal. True when "
+                                     "both are valid.");
+  Fields<ProblemVerdict>(problem, "ProblemVerdict")
+      .readonly("start", &ProblemVerdict::start)
+      .readonly("goal", &ProblemVerdict::goal);
+  problem.def_property_readonly("valid", &ProblemVerdict::valid)
+      .def("__bool__", &ProblemVerdict::valid)
+      .def("__repr__", [](const ProblemVerdict& v) {
+        return "<sast.ProblemVerdict start " + v.start.message + ", goal " + v.goal.message + ">";
+      });
+
+  m.def("check", &checkProblem, "problem"_a, py::call_guard<py::gil_scoped_release>(),
+        "`sast check`: whether the start and goal arrangements are collision-free and stable "
+        "(a ProblemVerdict), each judged on a thread of its own, without the GIL (Ctrl-C takes "
+        "effect when the check returns).");
+  m.def("check_arrangement", &checkArrangement, "problem"_a, "arrangement"_a,
+        py::call_guard<py::gil_scoped_release>(),
+        "check()'s verdict on any arrangement of the problem's objects (a pose per object).");
+}
+
+void bindLog(py::module_& m) {
+  // The library logs through spdlog's default logger; spdlog's own writes to stdout, so the
+  // module's messages go to stderr instead, as those of the `sast` command (unless an
+  // application installed a logger of its own before importing the module).
+  if (spdlog::default_logger()->name().empty()) {
+    auto log = spdlog::stderr_logger_mt("sast");
+    log->set_pattern("%v");
+    spdlog::set_default_logger(log);
+  }
+  m.def(
+      "set_log_level",
+      [](const std::string& name) {
+        for (int l = spdlog::level::trace; l < spdlog::level::n_levels; ++l) {
+          const auto level = static_cast<spdlog::level::level_enum>(l);
+          if (name == levelName(level)) return spdlog::set_level(level);
+        }
+        throw py::value_error("set_log_level: unknown level '" + name + "' (expected one of " +
+                              logLevelNames() + ")");
+      },
+      "level"_a,
+      "How much the library logs on stderr (spdlog's levels): \"trace\" (everything OMPL "
+      "says, as `sast -vv`), \"debug\" (sast's details, DART's and OMPL's warnings and errors: "
+      "`sast -v`), \"info\" (the default), \"warning\" (`sast -q`), \"error\", "
+      "\"critical\" or \"off\". ValueError for any other name.");
+  m.def(
+      "log_level", [] { return levelName(spdlog::get_level()); },
+      "The level set_log_level() set (\"info\" unless changed).");
+}
+
 void bindView(py::module_& m) {
   Params<HtmlViewParams>(m, "HtmlViewParams", "How the HTML replay samples a plan's motions.")
       .field("max_joint_step", &HtmlViewParams::max_joint_step,
@@ -569,4 +669,6 @@ PYBIND11_MODULE(sast, m) {
   sast::bindValidate(m);
   sast::bindView(m);
   sast::bindParameters(m);
+  sast::bindCheck(m);
+  sast::bindLog(m);
 }

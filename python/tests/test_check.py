@@ -1,0 +1,80 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""check(): `sast check` from Python, the verdicts' details, and the GIL released meanwhile."""
+import json
+import threading
+import time
+
+import sast
+from conftest import data, run_sast, swap2_dict
+
+
+def test_a_valid_problem_is_valid_as_sast_check_says(swap2):
+    verdict = sast.check(swap2)
+    assert verdict and verdict.valid
+    for v in verdict.start, verdict.goal:
+        assert v and v.collision_free and v.stable and v.message == "valid"
+        assert v.moved.displacement < v.tolerance == 0.005  # physics: the default
+    status, out, _ = run_sast("check", data("planner/swap2.yaml"))
+    assert (status, out) == (0, "start: valid\ngoal: valid\n")
+
+
+def test_the_details_are_those_of_sast_check_json(tmp_path):
+    d = swap2_dict()
+    d["start"]["c1"] = {"xyz": [0.52, -0.1, 0.025]}  # into c0
+    d["goal"]["c0"] = {"xyz": [0.5, 0.1, 0.15]}  # in the air: it falls
+    problem = sast.Problem.from_dict(d)
+    path = str(tmp_path / "bad.yaml")
+    problem.save(path)
+    verdict = sast.check(problem)
+    assert not verdict and not verdict.start and not verdict.goal
+
+    start = verdict.start
+    assert not start.collision_free and start.stable  # stability is judged when collision-free
+    assert {start.collision.a, start.collision.b} == {"c0", "c1"}
+    assert start.collision.depth > 0.01
+    goal = verdict.goal
+    assert goal.collision_free and not goal.stable
+    assert problem.object_names[goal.moved.object] == "c0"
+    assert goal.moved.displacement > 0.1 and goal.tolerance == 0.005
+
+    status, out, _ = run_sast("check", path, "--json")
+    assert status == 1
+    cli = json.loads(out)
+    assert cli["valid"] is False
+    assert cli["start"]["message"] == start.message
+    assert cli["start"]["collision"] == {"a": start.collision.a, "b": start.collision.b,
+                                         "depth": start.collision.depth}
+    assert cli["goal"]["message"] == goal.message
+    assert cli["goal"]["moved"] == {"object": "c0", "displacement": goal.moved.displacement,
+                                    "tolerance": goal.tolerance}
+    # Any arrangement: the goal's with c0 put back on the table is valid.
+    fixed = problem.goal
+    fixed[0] = {"xyz": [0.5, 0.1, 0.025]}
+    assert sast.check_arrangement(problem, fixed).message == "valid"
+
+
+def test_the_simulation_runs_without_the_gil():
+    # Two simulated seconds at the finest time step (2 s of CPU on this VM): long enough for
+    # another thread to run.
+    d = swap2_dict()
+    d["physics"] = {"time_step": 0.0001, "settle_time": 2}
+    problem = sast.Problem.from_dict(d)
+    ticks = []
+    checking = threading.Event()
+
+    def tick():  # Python code that runs only while check() has released the GIL
+        checking.wait()
+        while checking.is_set():
+            ticks.append(1)
+            time.sleep(0.005)
+
+    ticker = threading.Thread(target=tick)
+    ticker.start()
+    checking.set()
+    try:
+        verdict = sast.check(problem)
+    finally:
+        checking.clear()
+        ticker.join()
+    assert verdict.valid, verdict
+    assert len(ticks) >= 10
