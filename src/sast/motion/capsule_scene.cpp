@@ -149,10 +149,10 @@ double segmentSegmentDistance2(const Vec3& p1, const Vec3& d1, const Vec3& p2, c
   return (p1 + s * d1 - p2 - t * d2).squaredNorm();
 }
 
-// Whether the capsule meets the solid.
-bool capsuleHits(const Capsule& c, const Solid& s) {
+// Whether the capsule comes within `margin` of the solid (0: meets it).
+bool capsuleHits(const Capsule& c, const Solid& s, double margin = 0) {
   const Vec3 p = s.local(c.a), q = s.local(c.b), d = q - p;
-  const double length = d.norm(), reach = c.radius + kSlack;
+  const double length = d.norm(), reach = c.radius + margin + kSlack;
   // The distance to a convex solid changes by at most `length` / 2 from the segment's middle.
   const double middle = localDistance(s, p + 0.5 * d);
   if (middle > reach + 0.5 * length) return false;
@@ -207,13 +207,17 @@ bool boxesOverlap(const Vec3& ha, const Mat3& ra, const Vec3& pa, const Vec3& hb
   return true;
 }
 
-// Whether two solids meet: exact for sphere-anything and box-box; a cylinder against a box or
-// a cylinder counts as its bounding box.
-bool solidsHit(const Solid& x, const Solid& y) {
-  if ((x.pos - y.pos).norm() > x.bound + y.bound + kSlack) return false;
-  if (x.type == Shape::Type::Sphere) return localDistance(y, y.local(x.pos)) <= x.radius + kSlack;
-  if (y.type == Shape::Type::Sphere) return localDistance(x, x.local(y.pos)) <= y.radius + kSlack;
-  return boxesOverlap(x.half, x.rot, x.pos, y.half, y.rot, y.pos);
+// Whether solid x comes within `margin` of solid y (0: they meet): exact for sphere-anything
+// and, at margin 0, box-box; a cylinder against a box or a cylinder counts as its bounding box,
+// and with a margin x's box grows by it along each of its axes (which contains every point
+// within `margin` of it).
+bool solidsHit(const Solid& x, const Solid& y, double margin = 0) {
+  if ((x.pos - y.pos).norm() > x.bound + y.bound + margin + kSlack) return false;
+  if (x.type == Shape::Type::Sphere)
+    return localDistance(y, y.local(x.pos)) <= x.radius + margin + kSlack;
+  if (y.type == Shape::Type::Sphere)
+    return localDistance(x, x.local(y.pos)) <= y.radius + margin + kSlack;
+  return boxesOverlap(x.half + Vec3::Constant(margin), x.rot, x.pos, y.half, y.rot, y.pos);
 }
 
 }  // namespace
@@ -351,11 +355,12 @@ struct CapsuleScene::Impl {
     }
   }
 
-  // The first capsule of group g that meets the solid, or -1.
-  int groupHits(const Group& g, const Solid& s) const {
-    if (!g.sphere.meets(s.pos, s.bound)) return -1;
+  // The first capsule of group g that comes within `margin` of the solid (0: meets it), or -1.
+  int groupHits(const Group& g, const Solid& s, double margin = 0) const {
+    const double reach = s.bound + margin;
+    if (!g.sphere.meets(s.pos, reach)) return -1;
     for (const int i : g.capsules)
-      if (spheres[i].meets(s.pos, s.bound) && capsuleHits(caps[i], s)) return i;
+      if (spheres[i].meets(s.pos, reach) && capsuleHits(caps[i], s, margin)) return i;
     return -1;
   }
 
@@ -375,10 +380,13 @@ struct CapsuleScene::Impl {
       for (const Group& g : groups)
         if (!g.mounted[o])
           if (const int c = groupHits(g, obstacles[o]); c >= 0) return say(body(c), names[o]);
+    // Holding an object, the hand keeps the clearance from the others (setClearance).
+    const double hand_clearance = held >= 0 ? clearance : 0.0;
     for (std::size_t o = 0; o < objects.size(); ++o)
       if (static_cast<int>(o) != held)
         for (const Group& g : groups)
-          if (const int c = groupHits(g, objects[o]); c >= 0) return say(body(c), names[no + o]);
+          if (const int c = groupHits(g, objects[o], g.outside_hand ? 0.0 : hand_clearance); c >= 0)
+            return say(body(c), names[no + o]);
     for (const SelfPair& pair : self) {
       const Sphere& sb = groups[pair.b].sphere;
       if (!groups[pair.a].sphere.meets(sb.c, sb.r)) continue;
@@ -392,7 +400,7 @@ struct CapsuleScene::Impl {
     for (std::size_t o = 0; o < no; ++o)
       if (solidsHit(h, obstacles[o])) return say(held_name(), names[o]);
     for (std::size_t o = 0; o < objects.size(); ++o)
-      if (static_cast<int>(o) != held && solidsHit(h, objects[o]))
+      if (static_cast<int>(o) != held && solidsHit(h, objects[o], clearance))
         return say(held_name(), names[no + o]);
     for (const Group& g : groups)
       if (g.outside_hand)
@@ -415,6 +423,7 @@ struct CapsuleScene::Impl {
   int held = -1;
   Pose held_in_tcp_body = Pose::Identity();
   bool allowance = true;
+  double clearance = 0;  // m: of the held object and the hand from the other objects
   Solid current_held;
 };
 
@@ -443,6 +452,8 @@ void CapsuleScene::setHeld(int o, const Pose& grasp) {
 }
 
 void CapsuleScene::setHeldAllowance(bool on) { impl_->allowance = on; }
+
+void CapsuleScene::setClearance(double clearance) { impl_->clearance = clearance; }
 
 bool CapsuleScene::valid(const JointVector& q, std::string* why) {
   Impl& s = *impl_;

@@ -6,6 +6,9 @@
 #include <dart/collision/CollisionObject.hpp>
 #include <dart/collision/CollisionOption.hpp>
 #include <dart/collision/CollisionResult.hpp>
+#include <dart/collision/DistanceFilter.hpp>
+#include <dart/collision/DistanceOption.hpp>
+#include <dart/collision/DistanceResult.hpp>
 #include <dart/collision/fcl/FCLCollisionDetector.hpp>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/BoxShape.hpp>
@@ -100,6 +103,21 @@ struct CollisionScene::Impl {
     }
   };
 
+  // The pairs that keep the clearance (setClearance): the held object and the hand's rigid part
+  // vs the other objects.
+  struct ClearanceFilter : dart::collision::DistanceFilter {
+    const Impl* scene = nullptr;
+    bool needDistance(const dart::collision::CollisionObject* a,
+                      const dart::collision::CollisionObject* b) const override {
+      const Entry* x = &scene->entry(a);
+      const Entry* y = &scene->entry(b);
+      if (x->part > y->part) std::swap(x, y);
+      if (y->part != Entry::Object || y->index == scene->held) return false;
+      return (x->part == Entry::Held && x->index == scene->held) ||
+             (x->part == Entry::Link && x->index == scene->hand_part);
+    }
+  };
+
   Impl(const Problem& problem, Robot& r, double tolerance) : robot(r), raise(tolerance) {
     detector = makeDetector();
     group = detector->createCollisionGroup();
@@ -108,6 +126,8 @@ struct CollisionScene::Impl {
     // Contacts on, one at most: FCL 0.7's contact-free primitive tests miss overlaps of spheres
     // and cylinders (measured: a sphere 1 cm from another of radius 4 cm "does not collide").
     option = dart::collision::CollisionOption(true, 1, filter);
+    clearance_filter = std::make_shared<ClearanceFilter>();
+    clearance_filter->scene = this;
     addRobot();
     for (std::size_t i = 0; i < problem.obstacles().size(); ++i) {
       const Obstacle& ob = problem.obstacles()[i];
@@ -268,6 +288,7 @@ struct CollisionScene::Impl {
   std::unique_ptr<dart::collision::CollisionGroup> group;
   std::shared_ptr<Filter> filter;
   dart::collision::CollisionOption option;
+  std::shared_ptr<ClearanceFilter> clearance_filter;
   std::vector<Entry> entries;
   std::unordered_map<const dart::dynamics::ShapeFrame*, std::size_t> index;
   std::vector<std::shared_ptr<SimpleFrame>> frames;  // obstacles and capsule replacements
@@ -285,6 +306,7 @@ struct CollisionScene::Impl {
   int held = -1;
   bool allowance = true;  // the held object's copy is checked raised by `raise`, else in place
   double raise = 0;       // m, world +z: the held object's resting-contact allowance
+  double clearance = 0;   // m: of the held object and the hand from the other objects
   Pose held_offset = Pose::Identity();  // the held copy in the TCP body's frame
 };
 
@@ -330,6 +352,11 @@ void CollisionScene::setHeldAllowance(bool on) {
   impl_->allowance = on;
 }
 
+void CollisionScene::setClearance(double clearance) {
+  if (capsules_) return capsules_->setClearance(clearance);
+  impl_->clearance = clearance;
+}
+
 int CollisionScene::held() const { return held_; }
 
 bool CollisionScene::valid(const JointVector& q, std::string* why) {
@@ -348,11 +375,21 @@ bool CollisionScene::valid(const JointVector& q, std::string* why) {
     impl_->held_frames[static_cast<std::size_t>(impl_->held)]->setRelativeTransform(offset);
   }
   dart::collision::CollisionResult result;
-  if (!impl_->group->collide(impl_->option, &result)) return true;
-  if (why && result.getNumContacts() > 0) {
-    const auto& c = result.getContact(0);
-    *why = impl_->entry(c.collisionObject1).name + " vs " + impl_->entry(c.collisionObject2).name;
+  if (impl_->group->collide(impl_->option, &result)) {
+    if (why && result.getNumContacts() > 0) {
+      const auto& c = result.getContact(0);
+      *why = impl_->entry(c.collisionObject1).name + " vs " + impl_->entry(c.collisionObject2).name;
+    }
+    return false;
   }
+  if (impl_->held < 0 || impl_->clearance <= 0) return true;
+  // Collision-free: the clearance pairs' distance, ending at the first one below it.
+  const dart::collision::DistanceOption clear(false, impl_->clearance, impl_->clearance_filter);
+  dart::collision::DistanceResult distance;
+  if (impl_->group->distance(clear, &distance) >= impl_->clearance) return true;
+  if (why && distance.found())
+    *why = impl_->entries[impl_->index.at(distance.shapeFrame1)].name + " vs " +
+           impl_->entries[impl_->index.at(distance.shapeFrame2)].name;
   return false;
 }
 

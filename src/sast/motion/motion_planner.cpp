@@ -166,7 +166,7 @@ struct MotionPlanner::Impl {
     Validator(ob::SpaceInformation* si, Impl* p) : ob::MotionValidator(si), impl(p) {}
     bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
       const JointVector a = toJoints(s1, impl->robot.dof()), b = toJoints(s2, impl->robot.dof());
-      const int n = stepsBetween(a, b, impl->params.resolution);
+      const int n = impl->checkSteps(a, b);
       bool ok = impl->scene.valid(b);
       int top = 1;
       while (2 * top < n) top *= 2;
@@ -179,7 +179,7 @@ struct MotionPlanner::Impl {
     bool checkMotion(const ob::State* s1, const ob::State* s2,
                      std::pair<ob::State*, double>& last_valid) const override {
       const JointVector a = toJoints(s1, impl->robot.dof()), b = toJoints(s2, impl->robot.dof());
-      const int n = stepsBetween(a, b, impl->params.resolution);
+      const int n = impl->checkSteps(a, b);
       for (int i = 1; i <= n; ++i) {
         if (impl->scene.valid(a + (b - a) * i / n)) continue;
         last_valid.second = static_cast<double>(i - 1) / n;
@@ -216,6 +216,7 @@ struct MotionPlanner::Impl {
     si->setup();
     rrt = std::make_shared<og::RRTConnect>(si);
     reseed(seed);
+    hand_radius = handRadius();
     for (const Object& o : problem.objects()) grasps.push_back(robot.grasps(o.shape));
   }
 
@@ -224,6 +225,58 @@ struct MotionPlanner::Impl {
     samplers = 0;
     rrt->clear();  // drops its sampler: the next one comes from the allocator, seeded anew
     simplifier = std::make_shared<SeededSimplifier>(si, localSeed(seed, 0));
+  }
+
+  // The farthest any point of the hand's capsules (the fingers open) is from the TCP (m).
+  double handRadius() const {
+    CapsuleModel hand(robot);
+    hand.setFingers(robot.fingerPositions(robot.gripper().max_opening));
+    std::vector<Capsule> caps;
+    Pose body;
+    const JointVector q = (robot.lowerLimits() + robot.upperLimits()) / 2;
+    hand.pose(q, caps, body);
+    const Eigen::Vector3d tcp = (body * robot.tcpOffset()).translation();
+    double r = 0;
+    for (std::size_t i = 0; i < caps.size(); ++i)
+      if (hand.bodies()[static_cast<std::size_t>(hand.bodyOf(i))].in_hand)
+        r = std::max(r,
+                     std::max((caps[i].a - tcp).norm(), (caps[i].b - tcp).norm()) + caps[i].radius);
+    return r;
+  }
+
+  // Attaches o to the TCP at `grasp` (-1: the empty hand), as CollisionScene::setHeld.
+  void hold(int o, const Pose& grasp = Pose::Identity()) {
+    scene.setHeld(o, grasp);
+    held_radius = 0;
+    if (o >= 0)
+      held_radius = grasp.inverse().translation().norm() +
+                    problem.objects()[static_cast<std::size_t>(o)].shape.halfExtents().norm();
+  }
+
+  // TRANSFER's free part (`on`) or its lift and descent: the held object where it is, it and the
+  // hand at least transfer_clearance from the other objects, and the states checked along a
+  // motion close enough that none of their points moves more than transfer_clearance from one to
+  // the next (docs/motion.md); else the held object's resting-contact allowance, no clearance.
+  void setFreePart(bool on) {
+    const double clearance = on ? params.transfer_clearance : 0.0;
+    scene.setHeldAllowance(!on);
+    scene.setClearance(clearance);
+    point_speeds.clear();
+    if (clearance > 0)
+      point_speeds = kinematics.pointSpeeds(robot.tcpOffset(), std::max(hand_radius, held_radius));
+  }
+
+  // Number of equal steps a motion from a to b is checked in: no joint moves more than
+  // `resolution` in one, and in TRANSFER's free part no point of the held object or the hand
+  // moves more than transfer_clearance (the bound of CapsuleModel::pointSpeeds).
+  int checkSteps(const JointVector& a, const JointVector& b) const {
+    int n = stepsBetween(a, b, params.resolution);
+    if (point_speeds.empty()) return n;
+    double travel = 0;
+    for (std::size_t j = 0; j < point_speeds.size(); ++j)
+      travel += std::abs(b[static_cast<Eigen::Index>(j)] - a[static_cast<Eigen::Index>(j)]) *
+                point_speeds[j];
+    return std::max(n, static_cast<int>(stepsUp(travel / params.transfer_clearance)));
   }
 
   // True when the TCP at q is at one of the grasps of an object of `a`.
@@ -334,13 +387,15 @@ struct MotionPlanner::Impl {
                                              lift ? "lift" : "descent", why);
     if (!path) return std::nullopt;
     std::string pair;
-    scene.setHeldAllowance(false);
+    setFreePart(true);
     const bool clear = scene.valid(path->back(), &pair);
-    scene.setHeldAllowance(true);
+    setFreePart(false);
     if (!clear)
       return fail(why, MotionStatus::StraightInfeasible,
                   std::string(lift ? "after the lift" : "before the descent") +
-                      " the held object collides: " + pair);
+                      " the held object or the hand collides or is within the transfer "
+                      "clearance: " +
+                      pair);
     return path;
   }
 
@@ -360,11 +415,11 @@ struct MotionPlanner::Impl {
     bool ok = true;
     if (params.approach_distance > 0) {
       scene.setArrangement(free_in);
-      scene.setHeld(-1);
+      hold(-1);
       ok = retreatSegment(q, pick, why).has_value();
     }
     scene.setArrangement(held_in);
-    scene.setHeld(o, grasp);
+    hold(o, grasp);
     return ok && (params.lift_distance <= 0 || liftSegment(q, pick, why));
   }
 
@@ -430,13 +485,13 @@ struct MotionPlanner::Impl {
       if (head && atGrasp(a, to)) tail = retreatSegment(to, true, why);
     }
     if (!head || !tail) return std::nullopt;
-    // TRANSFER's free part, after a lift, is planned with the held object at full size: it is
-    // clear of its supports there, and may not graze the other objects either.
-    if (clear) scene.setHeldAllowance(false);
+    // TRANSFER's free part, after a lift, is planned with the held object at full size and at a
+    // clearance from the other objects: it is clear of its supports there.
+    if (clear) setFreePart(true);
     std::optional<JointPath> middle =
         plan(head->back(), tail->back(), lift ? params.transfer_timeout : params.transit_timeout,
              why, stop);
-    scene.setHeldAllowance(true);
+    setFreePart(false);
     if (!middle) return std::nullopt;
     return joined(joined(std::move(*head), *middle), reversed(std::move(*tail)));
   }
@@ -457,7 +512,7 @@ struct MotionPlanner::Impl {
     for (std::size_t k = 1; k < path.size(); ++k) {
       const JointVector& a = path[k - 1];
       const JointVector& b = path[k];
-      const int n = stepsBetween(a, b, params.resolution);
+      const int n = checkSteps(a, b);
       for (int i = 1; i <= n; ++i)
         if (!scene.valid(a + (b - a) * i / n, why)) return false;
     }
@@ -516,6 +571,9 @@ struct MotionPlanner::Impl {
   std::shared_ptr<og::RRTConnect> rrt;
   std::shared_ptr<og::PathSimplifier> simplifier;
   std::vector<std::vector<Pose>> grasps;  // Robot::grasps of each object
+  double hand_radius = 0;                 // m: handRadius()
+  double held_radius = 0;                 // m: the held object's farthest point from the TCP
+  std::vector<double> point_speeds;       // TRANSFER's free part: CapsuleModel::pointSpeeds
   std::uint64_t seed = 1;
   std::uint32_t samplers = 0;  // samplers allocated since the last reseed
   std::size_t plans = 0;
@@ -546,7 +604,7 @@ std::optional<JointPath> MotionPlanner::transit(const Arrangement& a, const Join
                                                 const JointVector& to, MotionFailure* why,
                                                 const ob::PlannerTerminationCondition& stop) {
   impl_->scene.setArrangement(a);
-  impl_->scene.setHeld(-1);
+  impl_->hold(-1);
   return impl_->query(a, from, to, false, why, stop);
 }
 
@@ -555,7 +613,7 @@ std::optional<JointPath> MotionPlanner::transfer(const Arrangement& a, int o, co
                                                  MotionFailure* why,
                                                  const ob::PlannerTerminationCondition& stop) {
   impl_->scene.setArrangement(a);
-  impl_->scene.setHeld(o, grasp);
+  impl_->hold(o, grasp);
   return impl_->query(a, from, to, true, why, stop);
 }
 
@@ -600,7 +658,7 @@ std::optional<GraspConfs> MotionPlanner::sampleGraspConfs(
   for (int attempt = 0; attempt < attempts; ++attempt) {
     if (stop) return fail(why, MotionStatus::Stopped, "stopped while sampling grasps of " + name);
     const Pose& grasp = ranked[static_cast<std::size_t>(attempt)];
-    scene.setHeld(o, grasp);
+    m.hold(o, grasp);
     // Both ends' IK first; the straight segments, which cost more, only when both have some.
     const std::vector<JointVector> picks = validIk(cur[o] * grasp, kPickCollides);
     if (picks.empty()) continue;

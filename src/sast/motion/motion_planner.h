@@ -36,6 +36,12 @@ struct MotionParams {
   /// m: how deep the held object may sink vertically into the body below it (resting contact
   /// with its support) along TRANSFER's lift and descent; its sides get no allowance.
   double held_tolerance = 0.002;
+  /// m: in TRANSFER's free part (between the lift and the descent) the held object and the hand
+  /// stay at least this far from every other object at every checked state, and the states are
+  /// checked close enough that no point of them moves more than this from one to the next, so
+  /// that at least half of it is kept everywhere (docs/motion.md); 0: neither (they may graze).
+  /// Needs lift_distance > 0 (without a lift the whole TRANSFER touches its supports).
+  double transfer_clearance = 0.004;
   /// m: TRANSIT's straight approach to a grasp configuration and straight retreat from one,
   /// along the TCP's approach axis (z); 0: none.
   double approach_distance = 0.06;

@@ -65,7 +65,7 @@ void shapeCapsules(const dart::dynamics::Shape& shape, const Pose& at, std::vect
 
 }  // namespace
 
-CapsuleModel::CapsuleModel(const Robot& robot) {
+CapsuleModel::CapsuleModel(const Robot& robot) : dof_(robot.dof()) {
   const dart::dynamics::SkeletonPtr skel = robot.skeleton();
   std::unordered_map<const dart::dynamics::Joint*, int> arm, finger;
   for (std::size_t i = 0; i < robot.dof(); ++i)
@@ -115,6 +115,8 @@ CapsuleModel::CapsuleModel(const Robot& robot) {
         } else if (const auto* p = dynamic_cast<const dart::dynamics::PrismaticJoint*>(joint)) {
           part.prismatic = true;
           part.axis = p->getAxis().normalized();
+          part.travel = std::max(std::abs(p->getPositionLowerLimit(0)),
+                                 std::abs(p->getPositionUpperLimit(0)));
           motion.translation() = q * part.axis;
         } else {
           throw InputError("robot: joint '" + joint->getName() +
@@ -211,6 +213,19 @@ Eigen::MatrixXd CapsuleModel::tcpJacobian(const JointVector& q, const Pose& tcp_
     }
   }
   return j;
+}
+
+std::vector<double> CapsuleModel::pointSpeeds(const Pose& tcp_offset, double radius) const {
+  std::vector<double> speeds(dof_, 0.0);
+  // From the TCP towards the root: `chain` is the longest the TCP can be from the current frame.
+  double chain = (tcp_in_part_ * tcp_offset).translation().norm();
+  for (int p = tcp_frame_; p >= 0 && parts_[p].parent >= 0; p = parts_[p].parent) {
+    const Part& part = parts_[p];
+    if (part.joint >= 0) speeds[part.joint] = part.prismatic ? 1.0 : chain + radius;
+    if (part.prismatic) chain += part.travel;
+    chain += part.fixed.translation().norm();
+  }
+  return speeds;
 }
 
 void CapsuleModel::pose(const JointVector& q, std::vector<Capsule>& out, Pose& tcp_body) const {

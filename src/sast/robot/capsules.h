@@ -64,6 +64,13 @@ class CapsuleModel {
   /// The TCP's world Jacobian at q (6 x dof: angular rows first, then linear, as DART's
   /// getWorldJacobian), and its pose in `tcp`.
   Eigen::MatrixXd tcpJacobian(const JointVector& q, const Pose& tcp_offset, Pose& tcp) const;
+  /// Per arm joint (q's order), the largest speed at which any point within `radius` (m) of the
+  /// TCP can move when that joint alone moves, in any configuration within the joint limits (m
+  /// per rad, m per m for a prismatic joint): for a revolute joint, `radius` plus the length of
+  /// the chain from the joint's frame to the TCP (each prismatic joint on the way at its longest
+  /// travel), which bounds the point's distance from the joint's axis. Along a straight joint
+  /// motion dq, such a point moves at most sum_j |dq_j| * speed_j.
+  std::vector<double> pointSpeeds(const Pose& tcp_offset, double radius) const;
 
  private:
   // A moving frame: the frame of an arm or finger joint after the joint's motion (the root: the
@@ -73,6 +80,7 @@ class CapsuleModel {
     int joint = -1;                 ///< index into q, -1 for the root and fingers
     int finger = -1;                ///< index into fingers_ for a finger joint
     bool prismatic = false;         ///< else revolute
+    double travel = 0;              ///< prismatic joint: its largest |position| within its limits
     Eigen::Vector3d axis{0, 0, 1};  ///< joint axis in the joint frame (unit)
     Pose fixed = Pose::Identity();  ///< parent part frame -> joint frame before the motion
   };
@@ -89,6 +97,7 @@ class CapsuleModel {
   std::vector<int> capsule_part_, capsule_body_;  ///< frame (parts_), body
   std::vector<double> fingers_;                   ///< finger joint positions
   std::vector<std::size_t> finger_dofs_;          ///< their skeleton DOF indices
+  std::size_t dof_ = 0;                           ///< arm joints
   int tcp_body_ = -1;
   int tcp_frame_ = 0;                    ///< the TCP body's frame (parts_)
   Pose tcp_in_part_ = Pose::Identity();  ///< TCP body frame in that frame
