@@ -239,6 +239,7 @@ struct CapsuleScene::Impl {
     std::vector<int> capsules;
     std::vector<bool> mounted;  // per obstacle: never checked
     bool outside_hand = true;
+    bool clears = false;  // one of Robot::handBodies(): keeps the clearance
     Sphere sphere;
   };
   // Two groups that are checked against each other, and their capsule pairs.
@@ -318,7 +319,9 @@ struct CapsuleScene::Impl {
       const int b = model.bodyOf(i);
       if (group_of[b] < 0) {
         group_of[b] = static_cast<int>(groups.size());
-        groups.push_back({b, {}, std::vector<bool>(mounted[b]), !bodies[b].in_hand, {}});
+        const std::vector<std::string>& hand = robot.handBodies();
+        const bool clears = std::find(hand.begin(), hand.end(), bodies[b].name) != hand.end();
+        groups.push_back({b, {}, std::vector<bool>(mounted[b]), !bodies[b].in_hand, clears, {}});
       }
       groups[group_of[b]].capsules.push_back(i);
     }
@@ -385,7 +388,7 @@ struct CapsuleScene::Impl {
     for (std::size_t o = 0; o < objects.size(); ++o)
       if (static_cast<int>(o) != held)
         for (const Group& g : groups)
-          if (const int c = groupHits(g, objects[o], g.outside_hand ? 0.0 : hand_clearance); c >= 0)
+          if (const int c = groupHits(g, objects[o], g.clears ? hand_clearance : 0.0); c >= 0)
             return say(body(c), names[no + o]);
     for (const SelfPair& pair : self) {
       const Sphere& sb = groups[pair.b].sphere;

@@ -42,9 +42,9 @@ class CapsuleScene {
   void setHeld(int o, const Pose& grasp = Pose::Identity());
   /// Whether the held object is raised by held_tolerance (default) or checked where it is.
   void setHeldAllowance(bool on);
-  /// m, default 0: while an object is held, it and the hand's bodies must stay at least this far
-  /// from every other object (not from the obstacles); the held box grows by it along its axes,
-  /// the hand's capsules by it in radius (conservative, as the rest).
+  /// m, default 0: while an object is held, it and the hand (Robot::handBodies()) must stay at
+  /// least this far from every other object (not from the obstacles); the held box grows by it
+  /// along its axes, the hand's capsules by it in radius (conservative, as the rest).
   void setClearance(double clearance);
 
   /// Whether q is collision-free; on a collision, `why` (if given) names the first colliding

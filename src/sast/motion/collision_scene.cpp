@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sast/motion/collision_scene.h"
 
+#include <algorithm>
 #include <dart/collision/CollisionFilter.hpp>
 #include <dart/collision/CollisionGroup.hpp>
 #include <dart/collision/CollisionObject.hpp>
@@ -67,6 +68,7 @@ struct CollisionScene::Impl {
     enum Part { Link, Obstacle, Object, Held } part;
     int index;  ///< Link: rigid part of the robot; Obstacle, Object, Held: problem index
     std::string name;
+    bool clears = false;  ///< Link: of a body of Robot::handBodies(), keeps the clearance
   };
 
   // Decides which pairs of the single group are checked (see the class comment).
@@ -103,8 +105,8 @@ struct CollisionScene::Impl {
     }
   };
 
-  // The pairs that keep the clearance (setClearance): the held object and the hand's rigid part
-  // vs the other objects.
+  // The pairs that keep the clearance (setClearance): the held object and the hand's bodies vs
+  // the other objects.
   struct ClearanceFilter : dart::collision::DistanceFilter {
     const Impl* scene = nullptr;
     bool needDistance(const dart::collision::CollisionObject* a,
@@ -114,7 +116,7 @@ struct CollisionScene::Impl {
       if (x->part > y->part) std::swap(x, y);
       if (y->part != Entry::Object || y->index == scene->held) return false;
       return (x->part == Entry::Held && x->index == scene->held) ||
-             (x->part == Entry::Link && x->index == scene->hand_part);
+             (x->part == Entry::Link && x->clears);
     }
   };
 
@@ -258,7 +260,9 @@ struct CollisionScene::Impl {
 
     for (std::size_t i = 0; i < n; ++i) {
       auto* body = skel->getBodyNode(i);
-      const Entry e{Entry::Link, part[i], body->getName()};
+      const std::vector<std::string>& hand = robot.handBodies();
+      const Entry e{Entry::Link, part[i], body->getName(),
+                    std::find(hand.begin(), hand.end(), body->getName()) != hand.end()};
       for (auto* node : body->getShapeNodesWith<dart::dynamics::CollisionAspect>()) {
         const auto* capsule =
             dynamic_cast<const dart::dynamics::CapsuleShape*>(node->getShape().get());

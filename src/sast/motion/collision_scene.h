@@ -54,7 +54,7 @@ class CollisionScene {
   /// Whether the held object gets its resting-contact allowance (raised by held_tolerance, the
   /// default) or is checked where it is (TRANSFER's free part, clear of every support).
   void setHeldAllowance(bool on);
-  /// m, default 0: while an object is held, it and the hand (the rigid part of tcpBody()) must
+  /// m, default 0: while an object is held, it and the hand (Robot::handBodies()) must
   /// stay at least this far from every other object (not from the obstacles): TRANSFER's free
   /// part (docs/motion.md). The capsule model grows the held box and the hand's capsules by it;
   /// the exact model measures the pairs' distances (FCL) after a collision-free check.

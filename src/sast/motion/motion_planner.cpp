@@ -227,8 +227,10 @@ struct MotionPlanner::Impl {
     simplifier = std::make_shared<SeededSimplifier>(si, localSeed(seed, 0));
   }
 
-  // The farthest any point of the hand's capsules (the fingers open) is from the TCP (m).
+  // The farthest any point of the capsules of the hand's bodies (Robot::handBodies(), the
+  // fingers open) is from the TCP (m).
   double handRadius() const {
+    const std::vector<std::string>& names = robot.handBodies();
     CapsuleModel hand(robot);
     hand.setFingers(robot.fingerPositions(robot.gripper().max_opening));
     std::vector<Capsule> caps;
@@ -238,7 +240,8 @@ struct MotionPlanner::Impl {
     const Eigen::Vector3d tcp = (body * robot.tcpOffset()).translation();
     double r = 0;
     for (std::size_t i = 0; i < caps.size(); ++i)
-      if (hand.bodies()[static_cast<std::size_t>(hand.bodyOf(i))].in_hand)
+      if (std::count(names.begin(), names.end(),
+                     hand.bodies()[static_cast<std::size_t>(hand.bodyOf(i))].name))
         r = std::max(r,
                      std::max((caps[i].a - tcp).norm(), (caps[i].b - tcp).norm()) + caps[i].radius);
     return r;
