@@ -7,9 +7,7 @@
 #include <dart/collision/CollisionObject.hpp>
 #include <dart/collision/CollisionOption.hpp>
 #include <dart/collision/CollisionResult.hpp>
-#include <dart/collision/DistanceFilter.hpp>
 #include <dart/collision/DistanceOption.hpp>
-#include <dart/collision/DistanceResult.hpp>
 #include <dart/collision/fcl/FCLCollisionDetector.hpp>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/BoxShape.hpp>
@@ -105,20 +103,29 @@ struct CollisionScene::Impl {
     }
   };
 
-  // The pairs that keep the clearance (setClearance): the held object and the hand's bodies vs
-  // the other objects.
-  struct ClearanceFilter : dart::collision::DistanceFilter {
-    const Impl* scene = nullptr;
-    bool needDistance(const dart::collision::CollisionObject* a,
-                      const dart::collision::CollisionObject* b) const override {
-      const Entry* x = &scene->entry(a);
-      const Entry* y = &scene->entry(b);
-      if (x->part > y->part) std::swap(x, y);
-      if (y->part != Entry::Object || y->index == scene->held) return false;
-      return (x->part == Entry::Held && x->index == scene->held) ||
-             (x->part == Entry::Link && x->clears);
-    }
+  // A shape frame that keeps the clearance (setClearance), alone in a collision group: DART
+  // 6.12's group distance reports the last pair FCL measured, not the nearest, so the pairs are
+  // measured one by one.
+  struct Single {
+    const dart::dynamics::ShapeFrame* frame = nullptr;
+    std::unique_ptr<dart::collision::CollisionGroup> group;
+    double radius = 0;  // m: bounding sphere about the frame's origin
   };
+
+  Single single(const dart::dynamics::ShapeFrame* frame) {
+    const auto& box = frame->getShape()->getBoundingBox();
+    return {frame, detector->createCollisionGroup(frame),
+            std::max(box.getMin().norm(), box.getMax().norm())};
+  }
+
+  // The distance between two singles, or more when it is at least `bound` (0 when they touch).
+  double distance(const Single& a, const Single& b, double bound) const {
+    const double centres =
+        (a.frame->getWorldTransform().translation() - b.frame->getWorldTransform().translation())
+            .norm();
+    if (centres - a.radius - b.radius >= bound) return bound;
+    return a.group->distance(b.group.get(), dart::collision::DistanceOption(false, 0.0, nullptr));
+  }
 
   Impl(const Problem& problem, Robot& r, double tolerance) : robot(r), raise(tolerance) {
     detector = makeDetector();
@@ -128,8 +135,6 @@ struct CollisionScene::Impl {
     // Contacts on, one at most: FCL 0.7's contact-free primitive tests miss overlaps of spheres
     // and cylinders (measured: a sphere 1 cm from another of radius 4 cm "does not collide").
     option = dart::collision::CollisionOption(true, 1, filter);
-    clearance_filter = std::make_shared<ClearanceFilter>();
-    clearance_filter->scene = this;
     addRobot();
     for (std::size_t i = 0; i < problem.obstacles().size(); ++i) {
       const Obstacle& ob = problem.obstacles()[i];
@@ -150,7 +155,14 @@ struct CollisionScene::Impl {
       h->setShape(makeShape(obj.shape));
       add(h.get(), {Entry::Held, static_cast<int>(i), "held " + obj.name});
       held_frames.push_back(h);
+      object_singles.push_back(single(f.get()));
+      held_singles.push_back(single(h.get()));
     }
+    std::vector<std::pair<std::size_t, const dart::dynamics::ShapeFrame*>> hand;  // in order
+    for (const auto& [frame, k] : index)
+      if (entries[k].clears) hand.emplace_back(k, frame);
+    std::sort(hand.begin(), hand.end());
+    for (const auto& [k, frame] : hand) hand_singles.push_back(single(frame));
     calibrate();
   }
 
@@ -292,7 +304,7 @@ struct CollisionScene::Impl {
   std::unique_ptr<dart::collision::CollisionGroup> group;
   std::shared_ptr<Filter> filter;
   dart::collision::CollisionOption option;
-  std::shared_ptr<ClearanceFilter> clearance_filter;
+  std::vector<Single> object_singles, held_singles, hand_singles;  // setClearance's shapes
   std::vector<Entry> entries;
   std::unordered_map<const dart::dynamics::ShapeFrame*, std::size_t> index;
   std::vector<std::shared_ptr<SimpleFrame>> frames;  // obstacles and capsule replacements
@@ -386,15 +398,26 @@ bool CollisionScene::valid(const JointVector& q, std::string* why) {
     }
     return false;
   }
-  if (impl_->held < 0 || impl_->clearance <= 0) return true;
-  // Collision-free: the clearance pairs' distance, ending at the first one below it.
-  const dart::collision::DistanceOption clear(false, impl_->clearance, impl_->clearance_filter);
-  dart::collision::DistanceResult distance;
-  if (impl_->group->distance(clear, &distance) >= impl_->clearance) return true;
-  if (why && distance.found())
-    *why = impl_->entries[impl_->index.at(distance.shapeFrame1)].name + " vs " +
-           impl_->entries[impl_->index.at(distance.shapeFrame2)].name;
-  return false;
+  const int held = impl_->held;
+  if (held < 0 || impl_->clearance <= 0) return true;
+  // Collision-free: the held object and the hand at least the clearance from the other objects.
+  const auto& h = impl_->held_singles[static_cast<std::size_t>(held)];
+  for (std::size_t o = 0; o < impl_->object_singles.size(); ++o) {
+    if (static_cast<int>(o) == held) continue;
+    const auto& object = impl_->object_singles[o];
+    const auto near = [&](const Impl::Single& a) {
+      return impl_->distance(a, object, impl_->clearance) < impl_->clearance;
+    };
+    const Impl::Single* culprit = near(h) ? &h : nullptr;
+    for (std::size_t k = 0; !culprit && k < impl_->hand_singles.size(); ++k)
+      if (near(impl_->hand_singles[k])) culprit = &impl_->hand_singles[k];
+    if (!culprit) continue;
+    if (why)
+      *why = impl_->entries[impl_->index.at(culprit->frame)].name + " vs " +
+             impl_->entries[impl_->index.at(object.frame)].name;
+    return false;
+  }
+  return true;
 }
 
 std::size_t CollisionScene::checks() const { return checks_; }

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// TRANSFER's free part keeps the held object at MotionParams::transfer_clearance from the other
+// objects (real Panda, DART, OMPL, fixed seeds), and the plan it makes passes the validator's
+// physics replay: the case of reverse-seed4, a cube taken off a stack and carried down past the
+// stack's top edge.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <dart/collision/CollisionGroup.hpp>
+#include <dart/collision/DistanceOption.hpp>
+#include <dart/collision/DistanceResult.hpp>
+#include <dart/collision/fcl/FCLCollisionDetector.hpp>
+#include <dart/dynamics/BoxShape.hpp>
+#include <dart/dynamics/SimpleFrame.hpp>
+
+#include "sast/core/plan.h"
+#include "sast/validate/validator.h"
+#include "scenes.h"
+
+namespace sast {
+namespace {
+
+using test::cubeAt;
+using test::kCube;
+
+// A 3-stack c0..c2 at (0.5, 0); the goal: its top cube c2 on the table beside it, `y` from the
+// stack's axis.
+Problem offTheStack(double y) {
+  const std::vector<Pose> start{cubeAt(0.5, 0.0), cubeAt(0.5, 0.0, 1), cubeAt(0.5, 0.0, 2)};
+  Problem::Data d = test::cubeProblem(start).data();
+  d.goal = start;
+  d.goal[2] = cubeAt(0.5, y);
+  return Problem(d);
+}
+
+// Distance between two cubes (FCL, independent of the motion planner's checks; 0 when they
+// touch or overlap).
+class CubeDistance {
+ public:
+  double operator()(const Pose& a, const Pose& b) {
+    a_->setRelativeTransform(a);
+    b_->setRelativeTransform(b);
+    dart::collision::DistanceOption option(false, -1.0, nullptr);
+    return group_a_->distance(group_b_.get(), option);
+  }
+
+ private:
+  std::shared_ptr<dart::dynamics::SimpleFrame> make(const char* name) {
+    auto f = std::make_shared<dart::dynamics::SimpleFrame>(dart::dynamics::Frame::World(), name);
+    f->setShape(std::make_shared<dart::dynamics::BoxShape>(Eigen::Vector3d::Constant(kCube)));
+    return f;
+  }
+  dart::collision::CollisionDetectorPtr detector_ = dart::collision::FCLCollisionDetector::create();
+  std::shared_ptr<dart::dynamics::SimpleFrame> a_ = make("a"), b_ = make("b");
+  std::unique_ptr<dart::collision::CollisionGroup> group_a_ =
+      detector_->createCollisionGroup(a_.get());
+  std::unique_ptr<dart::collision::CollisionGroup> group_b_ =
+      detector_->createCollisionGroup(b_.get());
+};
+
+struct Transfer {
+  Plan plan;                  // the one move: TRANSIT to the pick, TRANSFER to the place
+  double at_waypoints = 1e9;  // m: the carried cube's least distance from c0, c1 at the free
+                              // part's waypoints
+  double between = 1e9;       // m: and between them, every 0.5 mrad
+};
+
+// Plans the move of c2 with `params` and measures the free part of its TRANSFER (after the lift,
+// before the descent).
+Transfer planMove(const Problem& p, const MotionParams& params, std::uint64_t seed) {
+  Transfer out;
+  MotionPlanner planner(p, params, seed);
+  std::mt19937_64 rng(seed);
+  MotionFailure why;
+  const auto confs = planner.sampleGraspConfs(p.start(), 2, p.goal()[2], rng, &why);
+  EXPECT_TRUE(confs) << why.reason;
+  if (!confs) return out;
+  const auto transit = planner.transit(p.start(), test::startOf(p), confs->pick, &why);
+  EXPECT_TRUE(transit) << why.reason;
+  const auto transfer =
+      planner.transfer(p.start(), 2, confs->grasp, confs->pick, confs->place, &why);
+  EXPECT_TRUE(transfer) << why.reason;
+  if (!transit || !transfer) return out;
+  out.plan.problem = p.name();
+  out.plan.solved = true;
+  out.plan.joint_names = planner.robot().jointNames();
+  out.plan.arrangements = {p.start(), p.goal()};
+  out.plan.steps = {{2, confs->grasp, *transit, *transfer}};
+  out.plan.stats.length = out.plan.stats.raw_length = 1;
+
+  const auto segment =
+      static_cast<std::size_t>(std::lround(params.lift_distance / params.straight_step));
+  const JointPath& path = *transfer;
+  EXPECT_GT(path.size(), 2 * segment + 1);
+  CubeDistance distance;
+  const auto least = [&](const JointVector& q) {
+    const Pose carried = planner.robot().tcpPose(q) * confs->grasp.inverse();
+    return std::min(distance(carried, p.start()[0]), distance(carried, p.start()[1]));
+  };
+  for (std::size_t k = segment; k + segment < path.size(); ++k) {
+    out.at_waypoints = std::min(out.at_waypoints, least(path[k]));
+    if (k == segment) continue;
+    const JointVector d = path[k] - path[k - 1];
+    const int n = static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / 5e-4));
+    for (int i = 1; i < n; ++i) out.between = std::min(out.between, least(path[k - 1] + d * i / n));
+  }
+  return out;
+}
+
+// The cube goes 8 cm beside the stack: TRANSFER's straight joint-space segment from the top of
+// the lift to the top of the descent passes c1's top edge at 1.8 mm (checked states 3 mm from
+// it) without the clearance.
+TEST(TransferClearance, CarriedCubeKeepsItsDistanceFromTheStackItLeaves) {
+  const Problem p = offTheStack(0.08);
+  MotionParams params = test::generous();
+  const double clearance = params.transfer_clearance;
+  for (const CollisionModel model : {CollisionModel::Capsules, CollisionModel::Exact}) {
+    SCOPED_TRACE(model == CollisionModel::Exact ? "exact" : "capsules");
+    params.collision_model = model;
+    const Transfer t = planMove(p, params, 1);
+    EXPECT_GE(t.at_waypoints, clearance);
+    EXPECT_GE(t.between, clearance / 2);
+    const ValidationResult v = validatePlan(p, t.plan);
+    EXPECT_TRUE(v.valid) << v.message;
+  }
+  // Without the clearance the same query passes closer than it: the case tests something.
+  params.collision_model = CollisionModel::Capsules;
+  params.transfer_clearance = 0;
+  const Transfer grazing = planMove(p, params, 1);
+  EXPECT_LT(grazing.at_waypoints, clearance);
+  EXPECT_LT(grazing.between, clearance / 2);
+}
+
+}  // namespace
+}  // namespace sast
