@@ -114,6 +114,38 @@ TEST_P(CapsuleModelTest, CapsulesContainEveryLinkShape) {
   }
 }
 
+// Along random straight joint motions, points within r of the TCP move no farther than
+// pointSpeeds says (the motion planner's check spacing in TRANSFER's free part relies on it),
+// and the bound is not far off: some motion comes within a factor 2 of it.
+TEST_P(CapsuleModelTest, PointSpeedsBoundHowFarPointsNearTheTcpMove) {
+  const CapsuleModel model(robot);
+  constexpr double kRadius = 0.1;
+  const std::vector<double> speeds = model.pointSpeeds(robot.tcpOffset(), kRadius);
+  ASSERT_EQ(speeds.size(), robot.dof());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double tightest = 0;
+  for (int k = 0; k < 200; ++k) {
+    const JointVector q = randomConfiguration(robot, rng);
+    JointVector dq(q.size());
+    for (Eigen::Index j = 0; j < dq.size(); ++j) dq[j] = 0.05 * unit(rng);
+    if (k % 2) dq = dq.cwiseProduct(JointVector::Unit(dq.size(), k % dq.size()));  // one joint
+    double bound = 0;
+    for (Eigen::Index j = 0; j < dq.size(); ++j)
+      bound += std::abs(dq[j]) * speeds[static_cast<std::size_t>(j)];
+    const Pose a = model.tcpPose(q, robot.tcpOffset());
+    const Pose b = model.tcpPose(q + dq, robot.tcpOffset());
+    for (int i = 0; i < 20; ++i) {
+      const Eigen::Vector3d x =
+          kRadius * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+      const double moved = (b * x - a * x).norm();
+      EXPECT_LE(moved, bound + 1e-12) << k;
+      tightest = std::max(tightest, moved / bound);
+    }
+  }
+  EXPECT_GT(tightest, 0.5);
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, CapsuleModelTest, ::testing::Values(0, 1));
 
 }  // namespace
