@@ -30,11 +30,12 @@ TEST(RunParameters, EveryFieldByDottedKeyWithItsValueAndType) {
   search.seed = 99;
   const RunParameters p = runParameters(search);
   const auto m = byKey(p);
-  // time_limit, 13 motion fields, 7 sampler fields, motion_checks, move_attempts; not the seed.
-  EXPECT_EQ(p.size(), 23u);
+  // time_limit, 14 motion fields, 7 sampler fields, motion_checks, move_attempts; not the seed.
+  EXPECT_EQ(p.size(), 24u);
   EXPECT_EQ(p.front().first, "time_limit");
   EXPECT_EQ(m.at("time_limit"), ParameterValue(42.5));
   EXPECT_EQ(m.at("motion.resolution"), ParameterValue(MotionParams{}.resolution));
+  EXPECT_EQ(m.at("motion.transfer_clearance"), ParameterValue(MotionParams{}.transfer_clearance));
   EXPECT_EQ(m.at("motion.grasp_attempts"), ParameterValue(std::int64_t{7}));
   EXPECT_EQ(m.at("motion.collision_model"), ParameterValue(std::string("exact")));
   EXPECT_EQ(m.at("motion.shortcut"), ParameterValue(false));
@@ -51,7 +52,7 @@ TEST(RunParameters, EveryFieldByDottedKeyWithItsValueAndType) {
   simplify.time_limit = 3;
   simplify.motion.resolution = 0.02;
   const auto s = byKey(runParameters(simplify));
-  EXPECT_EQ(s.size(), 15u);
+  EXPECT_EQ(s.size(), 16u);
   EXPECT_EQ(s.at("simplify.attempts"), ParameterValue(std::int64_t{2}));
   EXPECT_EQ(s.at("simplify.time_limit"), ParameterValue(3.0));
   EXPECT_EQ(s.at("simplify.motion.resolution"), ParameterValue(0.02));

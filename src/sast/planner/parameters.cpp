@@ -40,6 +40,7 @@ void record(Recorder r, const MotionParams& m) {
   r.real("resolution", m.resolution);
   r.real("waypoint_step", m.waypoint_step);
   r.real("held_tolerance", m.held_tolerance);
+  r.real("transfer_clearance", m.transfer_clearance);
   r.real("approach_distance", m.approach_distance);
   r.real("lift_distance", m.lift_distance);
   r.real("straight_step", m.straight_step);
