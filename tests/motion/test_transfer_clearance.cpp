@@ -13,6 +13,7 @@
 #include <dart/dynamics/BoxShape.hpp>
 #include <dart/dynamics/SimpleFrame.hpp>
 
+#include "sast/core/error.h"
 #include "sast/core/plan.h"
 #include "sast/validate/validator.h"
 #include "scenes.h"
@@ -129,6 +130,18 @@ TEST(TransferClearance, CarriedCubeKeepsItsDistanceFromTheStackItLeaves) {
   const Transfer grazing = planMove(p, params, 1);
   EXPECT_LT(grazing.at_waypoints, clearance);
   EXPECT_LT(grazing.between, clearance / 2);
+}
+
+TEST(TransferClearance, ClearanceOutsideItsRangeIsAnInputError) {
+  const Problem p = offTheStack(0.08);
+  for (const double c : {-0.001, 1e-9, 0.5}) {
+    MotionParams params;
+    params.transfer_clearance = c;
+    EXPECT_THROW(MotionPlanner(p, params), InputError) << c;
+  }
+  MotionParams none;
+  none.transfer_clearance = 0;
+  EXPECT_NO_THROW(MotionPlanner(p, none));
 }
 
 }  // namespace

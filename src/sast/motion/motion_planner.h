@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sast/core/joints.h"
+#include "sast/core/limits.h"
 #include "sast/core/pose.h"
 #include "sast/core/problem.h"
 #include "sast/motion/collision_scene.h"
@@ -42,6 +43,8 @@ struct MotionParams {
   /// that at least half of it is kept everywhere (docs/motion.md); 0: neither (they may graze).
   /// Needs lift_distance > 0 (without a lift the whole TRANSFER touches its supports).
   double transfer_clearance = 0.004;
+  /// transfer_clearance's valid values besides 0 (m; below, the checks would not end).
+  static constexpr ValueRange kTransferClearance{1e-4, 0.1};
   /// m: TRANSIT's straight approach to a grasp configuration and straight retreat from one,
   /// along the TCP's approach axis (z); 0: none.
   double approach_distance = 0.06;
@@ -94,7 +97,8 @@ struct MotionFailure {
 /// the query with MotionStatus::Stopped, besides the query's own timeout.
 class MotionPlanner {
  public:
-  /// Builds the robot (throws InputError for a bad robot) and the collision scene. `seed` seeds
+  /// Builds the robot (throws InputError for a bad robot or a transfer_clearance that is neither
+  /// 0 nor within kTransferClearance) and the collision scene. `seed` seeds
   /// every random generator OMPL uses here (RRTConnect's sampler, the shortcutting): the same
   /// seed and the same queries give the same paths, whatever else the process planned before.
   explicit MotionPlanner(const Problem& problem, MotionParams params = {}, std::uint64_t seed = 1);
