@@ -103,9 +103,10 @@ void bindData(py::module_& m) {
       });
 
   m.def("problem_families", &problemFamilies, "The families generate() knows.");
-  m.def("generate", &generate, "family"_a, "seed"_a = 1,
-        "A problem of the paper's Fig. 4 (`sast generate FAMILY --seed N`): the same family "
-        "and seed give the same problem.");
+  m.def("generate", &generate, "family"_a, "seed"_a = 1, "objects"_a = 0,
+        "A problem of a family (`sast generate FAMILY --seed N --objects K`): the same family, "
+        "seed and count give the same problem; `objects` is the number of cubes of 'stacks' "
+        "(0: its default, 6).");
 
   py::class_<PlanStats> stats(m, "PlanStats", "What a planner run cost.");
   Fields<PlanStats>(stats, "PlanStats")

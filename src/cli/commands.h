@@ -33,6 +33,7 @@ CLI::Validator inRange(double lo, double hi, const std::string& unit = "");
 /// Valid ranges of the options of `sast plan` and `sast bench` (docs/formats.md).
 inline constexpr double kMinTimeout = 1e-3, kMaxTimeout = 1e6;  ///< s, --timeout
 inline constexpr int kMaxThreads = 64;                          ///< --threads, from 1
+inline constexpr int kMaxShards = 100000;                       ///< --shard I/N: N at most this
 inline constexpr int kMaxTrials = 100000;                       ///< --trials, from 1
 
 /// Help of --uniform-orientations, a flag of `sast plan` and `sast bench`.
@@ -59,6 +60,8 @@ void addValidate(CLI::App& app, int& status);
 /// `sast bench FAMILY|PROBLEM... [--trials N] [--timeout S] [--seed N] [--log FILE]
 /// [--summary FILE]`: the paper's experiments.
 void addBench(CLI::App& app, int& status);
+/// `sast bench-merge LOG...`: the shards of one `sast bench --shard` run as one log and summary.
+void addBenchMerge(CLI::App& app, int& status);
 /// The flags of TimingParams' fields on `cmd` (plan, trajectory).
 void addTimingOptions(CLI::App* cmd, TimingParams& params);
 /// `sast trajectory PROBLEM PLAN [-o FILE] [--format F] [--period S]`: exports the timed motion.

@@ -15,6 +15,7 @@ namespace {
 struct GenerateOptions {
   std::string family;
   std::uint64_t seed = 1;
+  int objects = 0;     ///< 0: the family's own number
   std::string output;  ///< empty: stdout
 };
 
@@ -39,10 +40,13 @@ void addGenerate(CLI::App& app, int& status) {
   cmd->add_option("--seed", opts->seed, "random seed; the same seed gives the same file")
       ->capture_default_str()
       ->check(CLI::Validator(seedError, "UINT"));
+  cmd->add_option("--objects", opts->objects,
+                  "number of cubes of 'stacks' (default 6); the other families have a fixed number")
+      ->check(inRange(kMinStackObjects, kMaxStackObjects));
   cmd->add_option("-o,--output", opts->output, "output file (default: stdout)");
   cmd->callback([opts, &status] {
     if (!opts->output.empty()) checkOutputPath(opts->output, "--output");
-    const Problem problem = generate(opts->family, opts->seed);
+    const Problem problem = generate(opts->family, opts->seed, opts->objects);
     if (opts->output.empty()) {
       std::cout << problemToYaml(problem);
     } else {

@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   addValidate(app, status);
   addPlan(app, status);
   addBench(app, status);
+  addBenchMerge(app, status);
   addTrajectory(app, status);
   try {
     app.parse(argc, argv);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "sast/bench/bench_log.h"
+#include "sast/core/error.h"
 #include "sast/io/file_io.h"
 #include "support/bench_db.h"
 #include "support/run_sast.h"
@@ -116,6 +117,102 @@ TEST_F(BenchLog, APlannerWithoutRunsStillParses) {
   e.planners[1].runs.clear();
   const fs::path db = parse(e);
   EXPECT_EQ(query(db, "SELECT plannerid, count(*) FROM runs GROUP BY plannerid"), "1|4\n3|1\n");
+}
+
+/// sampleExperiment() as `sast bench` writes it: every planner says whether it checks motions,
+/// and the lscpu report has the core count.
+BenchExperiment benchLikeExperiment() {
+  BenchExperiment e = sampleExperiment();
+  e.machine.cpu_info = "Model name: Test CPU\nCPU(s): 4\n";
+  for (BenchPlanner& p : e.planners) p.settings["motion_checks"] = p.motion_checks ? "1" : "0";
+  e.planners[0].runs[1].memory = 12.5;
+  return e;
+}
+
+TEST(BenchLogReader, ReadsBackWhatItWrote) {
+  const BenchExperiment e = benchLikeExperiment();
+  const std::string text = benchLogText(e);
+  const BenchExperiment back = benchLogFromText(text, "bench.log");
+  EXPECT_EQ(benchLogText(back), text);
+  EXPECT_EQ(benchSummaryMarkdown(back), benchSummaryMarkdown(e));
+  EXPECT_EQ(back.machine.cores, 4u);
+  EXPECT_EQ(back.machine.cpu_model, "Test CPU");
+  ASSERT_EQ(back.planners.size(), 3u);
+  EXPECT_EQ(back.planners[1].column, "reverse");
+  EXPECT_FALSE(back.planners[1].motion_checks);
+  EXPECT_DOUBLE_EQ(back.planners[0].runs[1].memory, 12.5);
+}
+
+TEST(BenchLogReader, ATruncatedOrAlteredLogNamesTheFileAndLine) {
+  const std::string text = benchLogText(benchLikeExperiment());
+  const auto error = [](const std::string& log) {
+    try {
+      benchLogFromText(log, "shard.log");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error(text.substr(0, text.size() / 2)).find("shard.log: line "), std::string::npos);
+  std::string altered = text;
+  altered.replace(altered.find("is the random seed") - 2, 1, "x");
+  EXPECT_NE(error(altered).find("is not an integer"), std::string::npos) << error(altered);
+  EXPECT_NE(error("").find("shard.log: line 1: the log ends early"), std::string::npos)
+      << error("");
+}
+
+/// The trials t of `e` with t % n == i - 1 (seed = e.seed + t), as `sast bench --shard i/n`.
+BenchExperiment shardOf(const BenchExperiment& e, int i, int n) {
+  BenchExperiment s = e;
+  s.shard_index = i;
+  s.shard_count = n;
+  s.total_time = i;  // 1 + 2 + ... : the merged time is their sum
+  for (BenchPlanner& p : s.planners) {
+    p.runs.clear();
+    for (const BenchRun& r : e.planners[&p - s.planners.data()].runs)
+      if (static_cast<int>((r.seed - e.seed) % static_cast<std::uint64_t>(n)) == i - 1)
+        p.runs.push_back(r);
+  }
+  return s;
+}
+
+TEST(BenchShards, MergeIntoTheWholeBenchmark) {
+  BenchExperiment whole = benchLikeExperiment();
+  const BenchExperiment a = shardOf(whole, 1, 3), b = shardOf(whole, 2, 3),
+                        c = shardOf(whole, 3, 3);
+  EXPECT_EQ(a.planners[0].runs.size() + b.planners[0].runs.size() + c.planners[0].runs.size(), 4u);
+  // Through their log files and in any order.
+  std::vector<BenchExperiment> shards;
+  for (const BenchExperiment* s : {&c, &a, &b})
+    shards.push_back(benchLogFromText(benchLogText(*s), "x.log"));
+  const BenchExperiment merged = mergeBenchShards(shards, {"c.log", "a.log", "b.log"});
+  whole.total_time = 6;
+  EXPECT_EQ(benchLogText(merged), benchLogText(whole));
+  EXPECT_EQ(benchSummaryMarkdown(merged), benchSummaryMarkdown(whole));
+  EXPECT_NE(benchSummaryMarkdown(a).find("- Shard 1 of 3: the trials t (from 0) with t mod 3 = 0"),
+            std::string::npos);
+}
+
+TEST(BenchShards, OnlySlicesOfOneBenchmarkMerge) {
+  const BenchExperiment whole = benchLikeExperiment();
+  const BenchExperiment a = shardOf(whole, 1, 2), b = shardOf(whole, 2, 2);
+  const auto error = [](const std::vector<BenchExperiment>& shards) {
+    try {
+      mergeBenchShards(shards, {"a.log", "b.log"});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error({a, a}), "b.log: shard 1 of 2 is given twice");
+  EXPECT_EQ(error({a}), "shard 2 of 2 is missing");
+  BenchExperiment other = b;
+  other.seed = 8;
+  EXPECT_EQ(error({a, other}), "b.log: not a shard of the benchmark of a.log: its seed differs");
+  other = b;
+  other.shard_index = 2;
+  other.planners[0].runs.push_back(a.planners[0].runs[0]);
+  EXPECT_EQ(error({a, other}), "b.log: the run of SAST reverse with seed 7 is in another log too");
 }
 
 TEST(MeanAndStandardError, SampleStandardDeviationOverRootN) {

@@ -3,7 +3,9 @@
 // ompl_benchmark_statistics parses, and bad input refused before anything runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 #include "support/bench_db.h"
 #include "support/run_sast.h"
@@ -80,15 +82,79 @@ TEST_F(BenchCli, ATrialReplaysWithPlanSeed) {
   int steps = 0, raw = 0, nodes = 0, checks = 0, motions = 0;
   const std::size_t colon = plan.out.find(": ");
   ASSERT_NE(colon, std::string::npos) << plan.out;
-  ASSERT_EQ(std::sscanf(plan.out.c_str() + colon,
-                        ": %d steps (%d before simplification, %*f s, %*f s to execute), %d nodes, %d stability "
-                        "checks, %d motion plans",
-                        &steps, &raw, &nodes, &checks, &motions),
-            5)
+  ASSERT_EQ(
+      std::sscanf(
+          plan.out.c_str() + colon,
+          ": %d steps (%d before simplification, %*f s, %*f s to execute), %d nodes, %d stability "
+          "checks, %d motion plans",
+          &steps, &raw, &nodes, &checks, &motions),
+      5)
       << plan.out;
   EXPECT_EQ(trial, "1|" + std::to_string(nodes) + "|" + std::to_string(raw) + "|" +
                        std::to_string(motions) + "\n")
       << plan.out;
+}
+
+// Three shards at once with GNU parallel (docs/bench.md), merged: the trials of the unsharded
+// run, each once, with the same outcome.
+TEST_F(BenchCli, ThreeShardsMergeIntoTheUnshardedRun) {
+  const std::string common = "bench '" + kSwap + "' --trials 4 --timeout 60 --seed 3 " +
+                             "--no-simplify --no-motion-checks";
+  const std::string dir = dir_.string();
+  const CliResult whole =
+      sast(common + " --log '" + dir + "/whole.log' --summary '" + dir + "/whole.md'");
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  const std::string parallel = "parallel -j3 --halt now,fail=1 '" + std::string(SAST_EXECUTABLE) +
+                               "' " + common + " --shard {}/3 --log '" + dir +
+                               "/shard{}.log' --summary '" + dir + "/shard{}.md' ::: 1 2 3 " +
+                               ">'" + dir + "/parallel.out' 2>&1";
+  ASSERT_EQ(std::system(parallel.c_str()), 0) << readText(dir_ / "parallel.out");
+  // Trials 0 and 3 in shard 1, trial 1 in shard 2, trial 2 in shard 3.
+  EXPECT_NE(readText(dir_ / "shard2.md").find("- Shard 2 of 3"), std::string::npos);
+  const CliResult merged =
+      sast("bench-merge '" + dir + "/shard3.log' '" + dir + "/shard1.log' '" + dir +
+           "/shard2.log' --log '" + dir + "/merged.log' --summary '" + dir + "/merged.md'");
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  EXPECT_NE(merged.err.find("4 runs from 3 shard(s)"), std::string::npos) << merged.err;
+
+  const std::string trials =
+      "SELECT p.name, r.problem, r.seed, r.solved FROM runs r JOIN plannerConfigs p ON p.id = "
+      "r.plannerid ORDER BY p.name, r.seed";
+  test::parseBenchLog(dir_ / "whole.log", dir_ / "whole.db");
+  test::parseBenchLog(dir_ / "merged.log", dir_ / "merged.db");
+  const std::string expected = query(dir_ / "whole.db", trials);
+  EXPECT_EQ(std::count(expected.begin(), expected.end(), '\n'), 4) << expected;
+  EXPECT_EQ(query(dir_ / "merged.db", trials), expected);
+  EXPECT_EQ(query(dir_ / "merged.db", "SELECT runcount, seed FROM experiments"), "4|3\n");
+
+  // A shard missing, or given twice: refused, nothing written.
+  const CliResult missing = sast("bench-merge '" + dir + "/shard1.log' '" + dir +
+                                 "/shard2.log' --summary '" + dir + "/partial.md'");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("shard 3 of 3 is missing"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(dir_ / "partial.md"));
+  const CliResult twice = sast("bench-merge '" + dir + "/shard1.log' '" + dir + "/shard1.log' '" +
+                               dir + "/shard2.log'");
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_NE(twice.err.find("shard 1 of 3 is given twice"), std::string::npos) << twice.err;
+  for (const char* bad : {"0/3", "4/3", "1/0", "x/2", "2"}) {
+    const CliResult r = sast(common + " --shard " + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--shard"), std::string::npos) << r.err;
+  }
+}
+
+// A scaling column per number of cubes of the stacks family.
+TEST_F(BenchCli, ObjectsGiveOneStacksColumnEach) {
+  const CliResult r = sast("bench stacks --objects 2,4 --trials 1 --timeout 60 --no-simplify");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("| | stacks-2 | stacks-4 |"), std::string::npos) << r.out;
+  const CliResult reverse = sast("bench reverse --objects 9 --trials 1");
+  EXPECT_EQ(reverse.status, 2);
+  EXPECT_NE(reverse.err.find("only the 'stacks' family"), std::string::npos) << reverse.err;
+  const CliResult range = sast("bench stacks --objects 1 --trials 1");
+  EXPECT_EQ(range.status, 2);
+  EXPECT_NE(range.err.find("--objects"), std::string::npos) << range.err;
 }
 
 TEST_F(BenchCli, WithoutSummaryFileTheSummaryGoesToStdout) {

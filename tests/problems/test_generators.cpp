@@ -60,7 +60,9 @@ TEST_P(EveryFamily, InFrontOfAPandaInsideTheWorkspace) {
   const bool cubes = GetParam() == "reverse" || GetParam() == "transform" || GetParam() == "rotate";
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const Problem p = generate(GetParam(), seed);
-    EXPECT_EQ(p.name(), GetParam() + "-seed" + std::to_string(seed));
+    // stacks names its number of cubes (6 by default)
+    const std::string family = GetParam() == "stacks" ? "stacks-6" : GetParam();
+    EXPECT_EQ(p.name(), family + "-seed" + std::to_string(seed));
     EXPECT_EQ(p.robot().model, "panda");
     EXPECT_EQ(p.robot().start, (std::vector<double>{0, -0.785, 0, -2.356, 0, 1.571, 0.785}));
     EXPECT_TRUE(p.robot().base.isApprox(Pose::Identity()));
@@ -143,6 +145,61 @@ TEST(Generators, ReverseReversesTheStackInPlace) {
       EXPECT_TRUE(p.goal()[k].linear().isIdentity(0.0));
     }
   }
+}
+
+TEST(Generators, StacksReverseEveryStackInPlaceAtAnyScale) {
+  for (const int n : {2, 4, 6, 7, 12, 18, 27}) {
+    const Problem p = generate("stacks", 3, n);
+    SCOPED_TRACE("stacks of " + std::to_string(n));
+    EXPECT_EQ(p.name(), "stacks-" + std::to_string(n) + "-seed3");
+    ASSERT_EQ(p.objects().size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(p.obstacles().size(), 1u);  // the table only
+    // Cubes on one spot form one stack: bottom-up c_i, c_i+1, ... in the start, reversed in the
+    // goal, two or three to a stack.
+    std::vector<std::vector<int>> stacks;
+    for (int i = 0; i < n; ++i) {
+      EXPECT_EQ(p.objects()[i].name, "c" + std::to_string(i));
+      EXPECT_EQ(p.objects()[i].symmetry, Symmetry::Cube);
+      EXPECT_TRUE(p.start()[i].linear().isIdentity(0.0));
+      EXPECT_TRUE(p.goal()[i].linear().isIdentity(0.0));
+      if (stacks.empty() || !xy(p.start()[i]).isApprox(xy(p.start()[stacks.back()[0]])))
+        stacks.emplace_back();
+      stacks.back().push_back(i);
+      for (const Arrangement* a : {&p.start(), &p.goal()}) {
+        const Eigen::Vector3d c = (*a)[i].translation();
+        EXPECT_TRUE((c.array() >= p.workspace().min.array()).all() &&
+                    (c.array() <= p.workspace().max.array()).all())
+            << "c" << i << " at " << c.transpose();
+      }
+    }
+    EXPECT_EQ(stacks.size(), static_cast<std::size_t>(n / 3 + (n % 3 != 0)));
+    for (const std::vector<int>& s : stacks) {
+      ASSERT_GE(s.size(), 2u);
+      ASSERT_LE(s.size(), 3u);
+      for (std::size_t level = 0; level < s.size(); ++level) {
+        const int i = s[level], reversed = s[s.size() - 1 - level];
+        EXPECT_NEAR(p.start()[i].translation().z(), kCube / 2 + kCube * level, 1e-12);
+        EXPECT_TRUE(p.goal()[reversed].translation().isApprox(p.start()[i].translation()));
+      }
+    }
+    // Neighbouring stacks stand 15 cm apart, within the Panda's reach.
+    for (std::size_t a = 0; a < stacks.size(); ++a) {
+      const Eigen::Vector2d pa = xy(p.start()[stacks[a][0]]);
+      EXPECT_LT(pa.norm(), 0.72);
+      for (std::size_t b = a + 1; b < stacks.size(); ++b)
+        EXPECT_GE((pa - xy(p.start()[stacks[b][0]])).norm(), 0.15 - 1e-12);
+    }
+  }
+  EXPECT_EQ(problemToYaml(generate("stacks", 4)), problemToYaml(generate("stacks", 4, 6)));
+}
+
+TEST(Generators, OnlyStacksTakesANumberOfObjects) {
+  for (const int n : {kMinStackObjects - 1, kMaxStackObjects + 1})
+    EXPECT_THROW(generate("stacks", 1, n), InputError) << n;
+  EXPECT_THROW(generate("reverse", 1, 7), InputError);
+  EXPECT_THROW(generate("cans", 1, 6), InputError);
+  EXPECT_EQ(generate("reverse", 1, 6).objects().size(), 6u);  // its own number is accepted
+  EXPECT_EQ(generate("cans", 1, 3).objects().size(), 3u);
 }
 
 /// Checks a 3-2-1 pyramid of cubes 0-2 (bottom), 3-4 (middle), 5 (top) with its row along

@@ -61,6 +61,19 @@ TEST_P(ValidFamily, StartAndGoalAreCollisionFreeAndStable) {
   EXPECT_TRUE(failures.empty());
 }
 
+// The largest stacks problem: nine stacks on the table at once.
+TEST(ValidStacks, TwentySevenCubesAreCollisionFreeAndStable) {
+  const Problem p = generate("stacks", 1, kMaxStackObjects);
+  Simulator sim(p);
+  for (const Arrangement* a : {&p.start(), &p.goal()}) {
+    CollisionReport collision;
+    StabilityReport moved;
+    EXPECT_TRUE(sim.collisionFree(*a, &collision)) << collision.a << " - " << collision.b;
+    EXPECT_TRUE(sim.stable(*a, &moved)) << "c" << moved.object << " moved " << moved.displacement;
+    EXPECT_LT(moved.displacement, kMaxDisplacement);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Generators, ValidFamily, ::testing::ValuesIn(problemFamilies()),
                          [](const auto& info) { return info.param; });
 

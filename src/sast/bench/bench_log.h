@@ -47,6 +47,9 @@ struct BenchRun {
   std::size_t simplify_motion_plans = 0;
   /// Where the time went, s by activity ("stability" becomes "stability time REAL").
   std::vector<std::pair<std::string, double>> profile;
+  /// MB of resident memory the process gained during the run ("memory REAL", as OMPL's
+  /// Benchmark measures it: after the run minus before; what the run freed again is not counted).
+  double memory = 0;
 };
 
 /// A planner variant on one problem set: one "planner" of the log.
@@ -81,7 +84,11 @@ struct BenchExperiment {
   double timeout = 0;                           ///< s per run
   int trials = 0;                               ///< runs per planner
   int threads = 1;                              ///< sampler threads of each run
-  double total_time = 0;                        ///< s, the whole benchmark
+  /// The slice of the trials this log holds: trials t with t % shard_count == shard_index - 1
+  /// ("shard INTEGER", "shards INTEGER"); 1 of 1 is the whole benchmark.
+  int shard_index = 1;
+  int shard_count = 1;
+  double total_time = 0;  ///< s, the whole benchmark
   std::vector<BenchPlanner> planners;
 };
 
@@ -89,6 +96,19 @@ struct BenchExperiment {
 /// (ompl::toString), booleans as 0/1; properties a run lacks are left empty. Experiment
 /// parameters must not use the names of the parser's own experiment columns (name, seed, ...).
 std::string benchLogText(const BenchExperiment& experiment);
+
+/// The experiment a benchLogText() log holds (`source` names it in errors). The machine's CPU
+/// model and core count are read back from its lscpu report. Throws InputError naming `source`
+/// and the line when the text is not such a log.
+BenchExperiment benchLogFromText(const std::string& text, const std::string& source);
+
+/// The shards of one benchmark (`sast bench --shard I/N` logs, named by `sources`) as one
+/// experiment: each planner's runs of every shard, in seed order; the total time is the sum of
+/// the shards'. Throws InputError when they are not slices of the same benchmark (another
+/// experiment, setup, seed, timeout or planner), when a trial appears twice, or when a shard of
+/// the N is missing or given twice.
+BenchExperiment mergeBenchShards(const std::vector<BenchExperiment>& shards,
+                                 const std::vector<std::string>& sources);
 
 /// A mean and its standard error (sample standard deviation / sqrt(n); 0 when n < 2).
 struct MeanSe {

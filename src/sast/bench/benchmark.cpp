@@ -2,6 +2,7 @@
 #include "sast/bench/benchmark.h"
 
 #include <fmt/format.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
 
 #include <algorithm>
 #include <chrono>
@@ -79,20 +80,44 @@ Benchmark::Benchmark(const std::vector<std::string>& inputs, BenchParams params)
   if (params_.trials < 1) throw InputError("bench: --trials: must be at least 1");
   if (!(params_.timeout > 0)) throw InputError("bench: --timeout: must be positive");
   if (params_.threads < 1) throw InputError("bench: --threads: must be at least 1");
+  if (params_.shard_count < 1 || params_.shard_index < 1 ||
+      params_.shard_index > params_.shard_count)
+    throw InputError(fmt::format("bench: --shard: {}/{}: must be I/N with 1 <= I <= N",
+                                 params_.shard_index, params_.shard_count));
+  for (const int n : params_.objects)
+    if (n < kMinStackObjects || n > kMaxStackObjects)
+      throw InputError(fmt::format("bench: --objects: {} is outside the valid range [{}, {}]", n,
+                                   kMinStackObjects, kMaxStackObjects));
   const std::vector<std::string>& families = problemFamilies();
+  const auto add = [&](const std::string& given, Input input) {
+    for (const Input& other : inputs_) {
+      if (other.column == input.column) throw InputError(given + ": given twice");
+    }
+    inputs_.push_back(std::move(input));
+  };
+  bool stacks = false;
   for (const std::string& in : inputs) {
     Input input;
     if (std::find(families.begin(), families.end(), in) != families.end()) {
+      input.family = in;
       input.column = in;
+      if (in == "stacks" && !params_.objects.empty()) {
+        stacks = true;
+        for (const int n : params_.objects) {
+          input.objects = n;
+          input.column = fmt::format("stacks-{}", n);
+          add(in, input);
+        }
+        continue;
+      }
     } else {
       input.loaded = std::make_shared<const Problem>(loadProblem(in));
       input.column = input.loaded->name();
     }
-    for (const Input& other : inputs_) {
-      if (other.column == input.column) throw InputError(in + ": given twice");
-    }
-    inputs_.push_back(std::move(input));
+    add(in, std::move(input));
   }
+  if (!params_.objects.empty() && !stacks)
+    throw InputError("bench: --objects: only the 'stacks' family takes a number of objects");
 }
 
 BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn progress) {
@@ -111,6 +136,8 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
       {"uniform orientations BOOLEAN", boolean(params_.orientation == SampleOrientation::Uniform)},
       {"first seed INTEGER", std::to_string(params_.seed)},
       {"exact checks BOOLEAN", boolean(params_.collision_model == CollisionModel::Exact)}};
+  e.shard_index = params_.shard_index;
+  e.shard_count = params_.shard_count;
 
   std::vector<bool> variants;  // motion checks
   if (params_.motion_checks) variants.push_back(true);
@@ -146,15 +173,21 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
       variants.size() == 2 ? ", with and without motion checks"
                            : (variants[0] ? ", with motion checks" : ", without motion checks"));
 
+  // The trials of this shard: t = shard_index - 1, + shard_count, ...
+  const int first_trial = params_.shard_index - 1;
+  const int trials =
+      params_.trials > first_trial
+          ? (params_.trials - first_trial + params_.shard_count - 1) / params_.shard_count
+          : 0;
   BenchProgress status;
-  status.total = params_.trials * static_cast<int>(e.planners.size());
+  status.total = trials * static_cast<int>(e.planners.size());
   auto stopped = [interrupt] { return interrupt != nullptr && interrupt->load(); };
-  for (int t = 0; t < params_.trials && !stopped(); ++t) {
+  for (int t = first_trial; t < params_.trials && !stopped(); t += params_.shard_count) {
     const std::uint64_t seed = params_.seed + static_cast<std::uint64_t>(t);
     std::size_t planner = 0;
     for (const Input& in : inputs_) {
       if (stopped()) break;
-      const Problem problem = in.loaded ? *in.loaded : generate(in.column, seed);
+      const Problem problem = in.loaded ? *in.loaded : generate(in.family, seed, in.objects);
       for (const bool checks : variants) {
         BenchPlanner& p = e.planners[planner++];
         if (stopped()) break;
@@ -170,11 +203,17 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
         params.motion_checks = checks;
         params.motion.collision_model = params_.collision_model;
         Sast sast(problem, params);
+        const ompl::machine::MemUsage_t memory_before = ompl::machine::getProcessMemoryUsage();
         SastResult result = sast.solve(interrupt, [&](const SastProgress& s) {
           status.elapsed = s.elapsed;
           if (progress) progress(status);
         });
+        const ompl::machine::MemUsage_t memory_after = ompl::machine::getProcessMemoryUsage();
         BenchRun r;
+        // As ompl::tools::Benchmark: what the run added, in MB.
+        r.memory = memory_after > memory_before
+                       ? static_cast<double>(memory_after - memory_before) / (1024.0 * 1024.0)
+                       : 0.0;
         if (result.status == SastStatus::Solved) {
           r.raw_valid = validatePlan(problem, result.plan).valid;
           r.valid = r.raw_valid;

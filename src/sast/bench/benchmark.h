@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "sast/core/problem.h"
 #include "sast/bench/bench_log.h"
+#include "sast/core/problem.h"
 #include "sast/motion/motion_planner.h"
 #include "sast/planner/sampler.h"
 
@@ -30,6 +30,14 @@ struct BenchParams {
   bool simplify = true;  ///< false (--no-simplify): leave solved plans as found
   /// --uniform-orientations: SampleOrientation::Uniform (the paper's) instead of the default
   SampleOrientation orientation = SamplerParams{}.orientation;
+  /// --objects: the numbers of cubes of the "stacks" family, one column ("stacks-N") each
+  /// (empty: its default, 6); only "stacks" takes a number
+  std::vector<int> objects;
+  /// --shard I/N: only the trials t (from 0) with t % shard_count == shard_index - 1, with the
+  /// seeds of the whole benchmark, so that N shards run on N machines are the whole benchmark
+  /// (merged by `sast bench-merge`); 1/1: every trial
+  int shard_index = 1;
+  int shard_count = 1;
   /// --exact-checks: CollisionModel::Exact (the robot's own shapes through FCL) instead of the
   /// capsule model in the motion planner's state checks
   CollisionModel collision_model = MotionParams{}.collision_model;
@@ -45,7 +53,8 @@ struct BenchProgress {
 
 /// The benchmark's inputs, checked before anything runs: each a family name of
 /// problemFamilies() or a problem file (loaded; InputError when it is unreadable or malformed).
-/// Throws InputError for bad parameters (trials or threads < 1, timeout <= 0).
+/// Throws InputError for bad parameters (trials or threads < 1, timeout <= 0, a shard outside
+/// 1..N, --objects without the stacks family or outside its range).
 class Benchmark {
  public:
   Benchmark(const std::vector<std::string>& inputs, BenchParams params);
@@ -59,7 +68,9 @@ class Benchmark {
 
  private:
   struct Input {
-    std::string column;                     ///< family or problem name
+    std::string column;                     ///< family or problem name ("stacks-N": N cubes)
+    std::string family;                     ///< the family; empty for a problem file
+    int objects = 0;                        ///< generate()'s number of objects (0: the family's)
     std::shared_ptr<const Problem> loaded;  ///< the problem file's; null for a family
   };
   std::vector<Input> inputs_;

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sast/problems/generators.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -129,9 +132,9 @@ std::vector<Rect> footprints(const std::vector<const Arrangement*>& arrangements
   return out;
 }
 
-/// What every family shares: robot, table, the six cubes, the workspace around `centre`.
+/// What every family shares: robot, table, `cubes` cubes, the workspace around `centre`.
 Problem::Data baseProblem(const std::string& family, std::uint64_t seed,
-                          const Eigen::Vector2d& centre) {
+                          const Eigen::Vector2d& centre, int cubes = kCubes) {
   Problem::Data d;
   d.name = family + "-seed" + std::to_string(seed);
   d.robot.model = "panda";
@@ -142,7 +145,7 @@ Problem::Data baseProblem(const std::string& family, std::uint64_t seed,
   d.obstacles.push_back({"table", Shape::box({0.8, 1.0, 0.1}),
                          makePose({0.6, 0.0, -0.05}, Eigen::Matrix3d::Identity())});
   // Plain cubes: every face looks alike (Symmetry::Cube).
-  for (int i = 0; i < kCubes; ++i)
+  for (int i = 0; i < cubes; ++i)
     d.objects.push_back({"c" + std::to_string(i), Shape::box(Eigen::Vector3d::Constant(kCube)),
                          kCubeMass, Symmetry::Cube});
   return d;
@@ -253,11 +256,30 @@ Problem::Data ordinaryProblem(const std::string& family, std::uint64_t seed,
   return d;
 }
 
+// Stacks (docs/problems.md): N cubes in stacks of three on a grid, each reversed in place.
+constexpr double kStackPitch = 0.15;    // between neighbouring stacks' axes, along x and y
+constexpr int kStacksPerRow = 3;        // along y; rows follow each other along x
+constexpr double kStacksJitter = 0.03;  // the grid's centre: (0.51, 0) +- this in x and y
+constexpr double kStacksMargin = 0.10;  // workspace beyond the outer stacks' axes
+constexpr double kStacksCentreX = 0.51;
+
+/// The sizes of the stacks of `objects` cubes: threes, and twos where three does not divide
+/// (a single cube would have nothing to reverse).
+std::vector<int> stackSizes(int objects) {
+  std::vector<int> sizes(static_cast<std::size_t>(objects / 3), 3);
+  if (objects % 3 == 2) sizes.push_back(2);
+  if (objects % 3 == 1) {  // 3 + 1 = 2 + 2
+    sizes.back() = 2;
+    sizes.push_back(2);
+  }
+  return sizes;
+}
+
 }  // namespace
 
 const std::vector<std::string>& problemFamilies() {
-  static const std::vector<std::string> families{"reverse", "transform", "rotate",
-                                                 "plank",   "cans",      "tray"};
+  static const std::vector<std::string> families{"reverse", "transform", "rotate", "plank",
+                                                 "cans",    "tray",      "stacks"};
   return families;
 }
 
@@ -336,7 +358,45 @@ Problem generateTray(std::uint64_t seed) {
   return Problem(std::move(d));
 }
 
-Problem generate(const std::string& family, std::uint64_t seed) {
+Problem generateStacks(std::uint64_t seed, int objects) {
+  if (objects < kMinStackObjects || objects > kMaxStackObjects)
+    throw InputError(fmt::format("family 'stacks': {} objects: must be in [{}, {}]", objects,
+                                 kMinStackObjects, kMaxStackObjects));
+  PortableRng rng(seed);
+  const Eigen::Vector2d centre{kStacksCentreX + rng.uniform(-kStacksJitter, kStacksJitter),
+                               rng.uniform(-kStacksJitter, kStacksJitter)};
+  const std::vector<int> sizes = stackSizes(objects);
+  const int count = static_cast<int>(sizes.size());
+  const int rows = (count + kStacksPerRow - 1) / kStacksPerRow;
+  const int columns = std::min(count, kStacksPerRow);
+  Problem::Data d = baseProblem(fmt::format("stacks-{}", objects), seed, centre, objects);
+  const Eigen::Vector2d half{kStackPitch * (rows - 1) / 2 + kStacksMargin,
+                             kStackPitch * (columns - 1) / 2 + kStacksMargin};
+  d.workspace.min.head<2>() = centre - half;
+  d.workspace.max.head<2>() = centre + half;
+  d.start.resize(static_cast<std::size_t>(objects));
+  d.goal.resize(static_cast<std::size_t>(objects));
+  int first = 0;  // the bottom cube of stack k; its cubes are numbered bottom to top
+  for (int k = 0; k < count; ++k) {
+    const int row = k / kStacksPerRow, column = k % kStacksPerRow;
+    const int in_row = std::min(kStacksPerRow, count - row * kStacksPerRow);
+    const Eigen::Vector2d axis =
+        centre + kStackPitch * Eigen::Vector2d{row - (rows - 1) / 2.0, column - (in_row - 1) / 2.0};
+    const int size = sizes[static_cast<std::size_t>(k)];
+    for (int level = 0; level < size; ++level) {
+      const Eigen::Vector3d xyz{axis.x(), axis.y(), levelZ(level)};
+      d.start[static_cast<std::size_t>(first + level)] = makePose(xyz, Eigen::Matrix3d::Identity());
+      d.goal[static_cast<std::size_t>(first + size - 1 - level)] =
+          makePose(xyz, Eigen::Matrix3d::Identity());
+    }
+    first += size;
+  }
+  return Problem(std::move(d));
+}
+
+namespace {
+
+Problem generateFixed(const std::string& family, std::uint64_t seed) {
   if (family == "reverse") return generateReverse(seed);
   if (family == "transform") return generateTransform(seed);
   if (family == "rotate") return generateRotate(seed);
@@ -345,6 +405,18 @@ Problem generate(const std::string& family, std::uint64_t seed) {
   if (family == "tray") return generateTray(seed);
   throw InputError("family '" + family + "': unknown problem family (expected one of " +
                    problemFamilyList() + ")");
+}
+
+}  // namespace
+
+Problem generate(const std::string& family, std::uint64_t seed, int objects) {
+  if (family == "stacks") return generateStacks(seed, objects == 0 ? kCubes : objects);
+  Problem problem = generateFixed(family, seed);
+  if (objects != 0 && static_cast<std::size_t>(objects) != problem.objects().size())
+    throw InputError(
+        fmt::format("family '{}': {} objects: it has {} (only 'stacks' takes a number)", family,
+                    objects, problem.objects().size()));
+  return problem;
 }
 
 }  // namespace sast

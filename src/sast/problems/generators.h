@@ -12,8 +12,8 @@
 
 namespace sast {
 
-/// The family names generate() accepts: the paper's "reverse", "transform", "rotate", and
-/// "plank", "cans", "tray" (ordinary objects).
+/// The family names generate() accepts: the paper's "reverse", "transform", "rotate",
+/// "plank", "cans", "tray" (ordinary objects) and "stacks" (any number of cubes).
 const std::vector<std::string>& problemFamilies();
 /// problemFamilies() as one line, separated by ", " (for help texts and error messages).
 std::string problemFamilyList();
@@ -41,9 +41,21 @@ Problem generateCans(std::uint64_t seed);
 /// Tray: a 7 x 20 x 2 cm tray carrying a can carrying a cube, moved 12 cm along y (towards the
 /// table's middle) with its load on it.
 Problem generateTray(std::uint64_t seed);
-/// The problem of `family` (one of problemFamilies()) for `seed`, named "FAMILY-seedN". The same
-/// family and seed give the same problem (and problemToYaml() text) on every platform with IEEE
-/// doubles. Throws InputError for an unknown family.
-Problem generate(const std::string& family, std::uint64_t seed);
+/// The fewest and most cubes generateStacks() takes.
+constexpr int kMinStackObjects = 2;
+constexpr int kMaxStackObjects = 27;
+
+/// Stacks: `objects` cubes in stacks of three (two stacks of two where three does not divide the
+/// count) standing on a grid, three stacks to a row, each rebuilt in reverse order on its own
+/// spot: the Reverse task at any scale. Its shortest plan has 2 x `objects` moves. Named
+/// "stacks-N-seedS". Throws InputError unless kMinStackObjects <= objects <= kMaxStackObjects.
+Problem generateStacks(std::uint64_t seed, int objects);
+
+/// The problem of `family` (one of problemFamilies()) for `seed`, named "FAMILY-seedN" (stacks:
+/// "stacks-N-seedS"). `objects`: the number of objects of "stacks" (0: 6); the other families
+/// have a fixed number, and any other non-zero count is an InputError. The same family, seed and
+/// count give the same problem (and problemToYaml() text) on every platform with IEEE doubles.
+/// Throws InputError for an unknown family.
+Problem generate(const std::string& family, std::uint64_t seed, int objects = 0);
 
 }  // namespace sast

@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""bench/plot on the log of a real (tiny) `sast bench` run: both pictures, and its errors."""
+import os
+import subprocess
+import sys
+
+SAST = os.environ["SAST_EXECUTABLE"]
+PLOT = os.environ["SAST_PLOT"]
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def test_draws_solve_times_and_the_scaling_of_stacks(tmp_path):
+    log = tmp_path / "bench.log"
+    subprocess.run([SAST, "-q", "bench", "stacks", "--objects", "2,3", "--trials", "1",
+                    "--timeout", "60", "--no-simplify", "--log", str(log), "--summary",
+                    str(tmp_path / "bench.md")], check=True)
+    done = subprocess.run([sys.executable, PLOT, str(log), "-o", str(tmp_path)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    for name in ("solve_times.png", "scaling.png"):
+        data = (tmp_path / name).read_bytes()
+        assert data.startswith(PNG), name
+        assert len(data) > 10000, name  # a drawn figure, not an empty canvas
+        assert f"wrote {tmp_path / name}" in done.stderr
+
+
+def test_a_missing_log_or_directory_is_an_error(tmp_path):
+    done = subprocess.run([sys.executable, PLOT, str(tmp_path / "none.log")],
+                          capture_output=True, text=True)
+    assert done.returncode != 0
+    assert "none.log: no such file" in done.stderr
+    log = tmp_path / "x.log"
+    log.write_text("not a log\n")
+    done = subprocess.run([sys.executable, PLOT, str(log), "-o", str(tmp_path / "nodir")],
+                          capture_output=True, text=True)
+    assert done.returncode != 0
+    assert "--output" in done.stderr
+    assert not list(tmp_path.glob("*.png"))
