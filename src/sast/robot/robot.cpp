@@ -26,6 +26,7 @@
 #include <sstream>
 
 #include "sast/core/error.h"
+#include "sast/robot/chain.h"
 #include "sast/robot/panda.h"
 
 namespace sast {
@@ -212,7 +213,8 @@ Robot::Robot(const RobotSpec& spec, RobotParams params) : spec_(spec), params_(p
     findFingers();
     readSrdf();
     findChain();
-    if (!panda_chain_) makeSeedTable();
+    if (!panda_chain_)
+      seeds_ = std::make_shared<chain::SeedTable>(*chain_, lower_, upper_, params_.ik_seed_table);
   }
   findHand();
   measureHand();
@@ -238,13 +240,10 @@ Robot::Robot(const Robot& other)
       hand_bodies_(other.hand_bodies_),
       never_colliding_(other.never_colliding_),
       chain_(other.chain_),
-      chain_order_(other.chain_order_),
-      chain_tcp_(other.chain_tcp_),
       panda_chain_(other.panda_chain_),
       panda_base_(other.panda_base_),
       panda_flange_in_tcp_(other.panda_flange_in_tcp_),
-      seed_confs_(other.seed_confs_),
-      seed_poses_(other.seed_poses_),
+      seeds_(other.seeds_),
       hand_corners_(other.hand_corners_),
       tip_reach_(other.tip_reach_),
       finger_half_width_(other.finger_half_width_) {
@@ -617,163 +616,65 @@ std::vector<JointVector> Robot::pandaIk(const Pose& tcp_world, std::mt19937_64& 
 }
 
 void Robot::findChain() {
-  // The path from the TCP body up to the root: every arm joint on it, in base-to-tip order, and
-  // only joints that are fixed, arm joints or at rest between them.
+  // The arm joints on the path from the TCP body up to the root, base to tip; the joints between
+  // them are fixed or not planned (at rest where the constructor left them).
   std::vector<const dart::dynamics::Joint*> path;
   for (const auto* b = tcp_body_; b; b = b->getParentBodyNode())
     if (std::count(spec_.arm_joints.begin(), spec_.arm_joints.end(),
                    b->getParentJoint()->getName()))
       path.insert(path.begin(), b->getParentJoint());
-  chain_.clear();
-  panda_chain_ = false;
-  if (path.size() != dof()) return;  // some arm joint is not above the TCP: DART's Jacobians
-  std::vector<std::size_t> order;
-  for (const auto* j : path) {
-    const auto* revolute = dynamic_cast<const dart::dynamics::RevoluteJoint*>(j);
-    const auto* prismatic = dynamic_cast<const dart::dynamics::PrismaticJoint*>(j);
-    if (!revolute && !prismatic) return;
-    order.push_back(std::find(spec_.arm_joints.begin(), spec_.arm_joints.end(), j->getName()) -
-                    spec_.arm_joints.begin());
-  }
+  auto chain = std::make_shared<chain::Chain>();
+  chain->dof = dof();
   // The fixed transforms between consecutive joints, from the skeleton at its current
   // configuration (the bodies between are moved by no arm joint).
   Pose previous = Pose::Identity();  // frame after the previous joint's motion, in the world
-  for (std::size_t k = 0; k < path.size(); ++k) {
-    const auto* j = path[k];
+  for (const auto* j : path) {
     const auto* parent = j->getParentBodyNode();
     const Pose joint_world = (parent ? parent->getWorldTransform() : Pose::Identity()) *
                              j->getTransformFromParentBodyNode();
-    ChainJoint c;
-    c.before = k == 0 ? joint_world : Pose(previous.inverse() * joint_world);
-    if (const auto* r = dynamic_cast<const dart::dynamics::RevoluteJoint*>(j)) {
-      c.axis = r->getAxis();
-      c.prismatic = false;
-    } else {
-      c.axis = dynamic_cast<const dart::dynamics::PrismaticJoint*>(j)->getAxis();
-      c.prismatic = true;
-    }
-    chain_.push_back(c);
+    const std::size_t index =
+        std::find(spec_.arm_joints.begin(), spec_.arm_joints.end(), j->getName()) -
+        spec_.arm_joints.begin();
+    // URDF's movable 1-DOF joints are revolute (continuous too) or prismatic in DART.
+    const auto* prismatic = dynamic_cast<const dart::dynamics::PrismaticJoint*>(j);
+    const auto* revolute = dynamic_cast<const dart::dynamics::RevoluteJoint*>(j);
+    if (!prismatic && !revolute)
+      throw InputError(spec_.urdf + ": joint '" + j->getName() +
+                       "' is neither revolute nor prismatic");
+    chain->joints.emplace_back(Pose(previous.inverse() * joint_world),
+                               prismatic ? prismatic->getAxis() : revolute->getAxis(),
+                               prismatic != nullptr, index);
     previous = j->getChildBodyNode()->getWorldTransform() * j->getTransformFromChildBodyNode();
   }
-  chain_tcp_ = previous.inverse() * tcp_body_->getWorldTransform() * tcp_offset_;
-  chain_order_ = order;
+  chain->tcp = previous.inverse() * tcp_body_->getWorldTransform() * tcp_offset_;
+  chain_ = chain;
   // Closed form: 7 revolute joints in arm_joints order with the Panda's joint origins and axes.
-  if (!params_.closed_form_ik || dof() != static_cast<std::size_t>(panda::kDof)) return;
-  for (std::size_t k = 0; k < chain_.size(); ++k) {
-    if (chain_[k].prismatic || order[k] != k || !chain_[k].axis.isApprox(Eigen::Vector3d::UnitZ()))
-      return;
-    if (k > 0 && !approxEqual(chain_[k].before, panda::jointOrigin(static_cast<int>(k)), 1e-9))
-      return;
+  panda_chain_ = false;
+  if (!params_.closed_form_ik || dof() != static_cast<std::size_t>(panda::kDof) ||
+      chain->joints.size() != dof())
+    return;
+  for (std::size_t k = 0; k < dof(); ++k) {
+    const chain::Joint& c = chain->joints[k];
+    if (c.prismatic || c.index != k || !c.axis.isApprox(Eigen::Vector3d::UnitZ())) return;
+    if (k > 0 && !approxEqual(c.before, panda::jointOrigin(static_cast<int>(k)), 1e-9)) return;
   }
   panda_chain_ = true;
-  panda_base_ = chain_[0].before * panda::jointOrigin(0).inverse();
-  panda_flange_in_tcp_ = chain_tcp_.inverse() * panda::flangeInLink7();
-}
-
-void Robot::makeSeedTable() {
-  std::mt19937_64 rng(1);  // the same table for every copy and run
-  seed_confs_.clear();
-  seed_poses_.clear();
-  for (int k = 0; k < params_.ik_seed_table; ++k) {
-    JointVector q(dof());
-    for (std::size_t i = 0; i < dof(); ++i)
-      q[i] = std::uniform_real_distribution<double>(lower_[i], upper_[i])(rng);
-    seed_poses_.push_back(tcpPose(q));
-    seed_confs_.push_back(q);
-  }
+  panda_base_ = chain->joints[0].before * panda::jointOrigin(0).inverse();
+  panda_flange_in_tcp_ = chain->tcp.inverse() * panda::flangeInLink7();
 }
 
 std::vector<JointVector> Robot::numericIk(const Pose& tcp_world, std::mt19937_64& rng,
                                           int max_solutions) {
-  // Damped least squares on the 6-D pose error (world frame: angular, then linear), clamped to
-  // the joint limits, from random starts. Forward kinematics and the Jacobian of the serial
-  // chain are computed here (chain_); without one, through DART.
-  constexpr double kDamping = 1e-2;  // lambda of (J J^T + lambda^2 I)
-  constexpr double kMaxStep = 0.3;   // rad (or m) per iteration, largest joint change
-  const double converged = params_.ik_tolerance * 1e-2;
-  const std::size_t n = dof();
+  chain::Settings settings;
+  settings.restarts = params_.ik_restarts;
+  settings.iterations = params_.ik_iterations;
+  settings.stall_window = params_.ik_stall_window;
+  settings.self_motion_steps = params_.ik_self_motion_steps;
+  settings.self_motion_step = params_.ik_self_motion_step;
+  settings.converged = params_.ik_tolerance * 1e-2;
   std::vector<JointVector> solutions;
-  Eigen::MatrixXd j(6, n);
-  std::vector<Eigen::Vector3d> axes(chain_.size()), origins(chain_.size());
-  const Eigen::Vector3d offset = tcp_offset_.translation();
-  // The TCP at q and the Jacobian into j.
-  const auto kinematics = [&](const JointVector& q) -> Pose {
-    if (chain_.empty()) {
-      const Pose t = tcpPose(q);
-      const dart::math::Jacobian full = skel_->getWorldJacobian(tcp_body_, offset);
-      for (std::size_t i = 0; i < n; ++i) j.col(i) = full.col(dof_indices_[i]);
-      return t;
-    }
-    Pose t = Pose::Identity();
-    for (std::size_t k = 0; k < chain_.size(); ++k) {
-      const ChainJoint& c = chain_[k];
-      t = t * c.before;
-      const double v = q[chain_order_[k]];
-      const Eigen::Vector3d axis = t.linear() * c.axis;
-      axes[k] = axis;
-      origins[k] = t.translation();
-      if (c.prismatic)
-        t.translation() += v * axis;
-      else
-        t.linear() = t.linear() * Eigen::AngleAxisd(v, c.axis).toRotationMatrix();
-    }
-    t = t * chain_tcp_;
-    for (std::size_t k = 0; k < chain_.size(); ++k) {
-      auto col = j.col(chain_order_[k]);
-      if (chain_[k].prismatic) {
-        col.head<3>().setZero();
-        col.tail<3>() = axes[k];
-      } else {
-        col.head<3>() = axes[k];
-        col.tail<3>() = axes[k].cross(t.translation() - origins[k]);
-      }
-    }
-    return t;
-  };
-  // Starts: the seed table's configurations whose TCP is nearest the target (a distance of
-  // position and orientation, 0.1 m per radian), up to half the restarts; random ones after.
-  std::vector<std::pair<double, std::size_t>> nearest;
-  for (std::size_t k = 0; k < seed_poses_.size(); ++k) {
-    const Pose& s = seed_poses_[k];
-    const double rotation = 3 - (s.linear().transpose() * tcp_world.linear()).trace();  // ~ angle^2
-    nearest.emplace_back(
-        (s.translation() - tcp_world.translation()).squaredNorm() + 0.01 * rotation, k);
-  }
-  const std::size_t seeded = std::min<std::size_t>(nearest.size(), params_.ik_restarts / 2);
-  std::partial_sort(nearest.begin(), nearest.begin() + seeded, nearest.end());
-  for (int restart = 0; restart < params_.ik_restarts; ++restart) {
-    JointVector q(n);
-    if (static_cast<std::size_t>(restart) < seeded)
-      q = seed_confs_[nearest[restart].second];
-    else
-      for (std::size_t i = 0; i < n; ++i)
-        q[i] = std::uniform_real_distribution<double>(lower_[i], upper_[i])(rng);
-    bool reached = false;
-    double checkpoint = std::numeric_limits<double>::infinity();  // error at the last window
-    for (int it = 0; it < params_.ik_iterations; ++it) {
-      const Pose t = kinematics(q);
-      Eigen::Matrix<double, 6, 1> e;
-      const Eigen::AngleAxisd rot_error(tcp_world.linear() * t.linear().transpose());
-      e.head<3>() = rot_error.angle() * rot_error.axis();
-      e.tail<3>() = tcp_world.translation() - t.translation();
-      if (e.head<3>().norm() < converged && e.tail<3>().norm() < converged) {
-        reached = true;
-        break;
-      }
-      if (params_.ik_stall_window > 0 && it % params_.ik_stall_window == 0) {
-        if (e.norm() > 0.5 * checkpoint) break;  // stalled (a limit, a local minimum): restart
-        checkpoint = e.norm();
-      }
-      const Eigen::Matrix<double, 6, 6> jjt =
-          j * j.transpose() + kDamping * kDamping * Eigen::Matrix<double, 6, 6>::Identity();
-      JointVector dq = j.transpose() * jjt.ldlt().solve(e);
-      const double biggest = dq.cwiseAbs().maxCoeff();
-      if (biggest > kMaxStep) dq *= kMaxStep / biggest;
-      q = (q + dq).cwiseMax(lower_).cwiseMin(upper_);
-    }
-    if (reached) acceptSolution(*this, q, tcp_world, solutions);
-    if (static_cast<int>(solutions.size()) >= max_solutions) break;
-  }
+  chain::solve(*chain_, *seeds_, lower_, upper_, settings, tcp_world, rng, max_solutions,
+               [&](const JointVector& q) { return acceptSolution(*this, q, tcp_world, solutions); });
   return solutions;
 }
 

@@ -18,6 +18,11 @@ namespace dart::collision {
 class BodyNodeCollisionFilter;
 }
 
+namespace sast::chain {
+struct Chain;
+class SeedTable;
+}  // namespace sast::chain
+
 namespace sast {
 
 /// A primitive collision shape of a robot link, posed in the world.
@@ -43,16 +48,22 @@ struct RobotParams {
   /// Panda: number of values of the redundancy parameter q7 tried per IK query (stratified
   /// over its joint range in a random order, each giving up to 8 closed-form branches).
   int panda_q7_samples = 24;
-  /// URDF arms: random restarts of the damped-least-squares solver per IK query.
+  /// URDF arms: restarts of the damped-least-squares solver per IK query.
   int ik_restarts = 80;
   /// URDF arms: damped-least-squares iterations per restart.
   int ik_iterations = 50;
-  /// URDF arms (numeric IK): configurations sampled once, at construction; each query starts
-  /// its first ik_restarts / 2 restarts from those whose TCP is nearest the target.
-  int ik_seed_table = 2000;
+  /// URDF arms (generic IK): configurations sampled once, at construction (shared by copies);
+  /// each query starts its first ik_restarts / 2 restarts from those whose TCP is nearest the
+  /// target (docs/robot.md), the rest from random configurations.
+  int ik_seed_table = 20000;
   /// URDF arms: a restart is abandoned when its pose error has not halved over this many
   /// iterations (stuck at a limit or in a local minimum); 0: never.
-  int ik_stall_window = 10;
+  int ik_stall_window = 5;
+  /// URDF arms with more than 6 joints on the chain to the TCP: after each restart's solution,
+  /// up to this many more found by walking along the arm's self-motion from it (both ways).
+  int ik_self_motion_steps = 3;
+  /// rad (m): the largest joint change of one self-motion step (before it is re-converged).
+  double ik_self_motion_step = 0.3;
   /// URDF arms with the Panda's kinematic chain: solve in closed form (as the built-in Panda)
   /// instead of numerically.
   bool closed_form_ik = true;
@@ -113,8 +124,9 @@ class Robot {
   Pose tcpPose(const JointVector& q);
 
   /// IK: up to max_solutions distinct solutions within limits, each verified by forward
-  /// kinematics (Panda: closed form with q7 as redundancy parameter; URDF: damped least squares
-  /// with random restarts). Empty when the pose is unreachable; never throws for a valid pose.
+  /// kinematics (Panda and URDF arms with its chain: closed form with q7 as redundancy
+  /// parameter; other URDF arms: damped least squares from seeds near the target and along the
+  /// self-motion). Empty when the pose is unreachable; never throws for a valid pose.
   std::vector<JointVector> inverseKinematics(const Pose& tcp_world, std::mt19937_64& rng,
                                              int max_solutions = 8);
 
@@ -186,7 +198,6 @@ class Robot {
   void findHand();
   void readSrdf();
   void findChain();
-  void makeSeedTable();
 
   RobotSpec spec_;
   RobotParams params_;
@@ -212,25 +223,16 @@ class Robot {
   std::vector<std::string> hand_bodies_;
   std::vector<std::pair<std::string, std::string>> never_colliding_;  ///< by body name
 
-  /// The serial chain of the arm joints to the TCP, for the numeric IK without DART: the
-  /// fixed transform before each joint (from the previous joint's frame, the first from the
-  /// world), its axis, and the TCP after the last joint. Empty when the arm joints are not one
-  /// chain ending at the TCP.
-  struct ChainJoint {
-    Pose before;
-    Eigen::Vector3d axis;
-    bool prismatic;
-  };
-  std::vector<ChainJoint> chain_;
-  std::vector<std::size_t> chain_order_;  ///< arm joint (JointVector index) of each chain joint
-  Pose chain_tcp_ = Pose::Identity();
+  /// The serial chain of the arm joints to the TCP (the generic IK's kinematics; immutable,
+  /// shared by copies).
+  std::shared_ptr<const chain::Chain> chain_;
   /// Closed form: a URDF arm whose chain is the Panda's (world -> panda link 0, flange -> TCP).
   bool panda_chain_ = false;
   Pose panda_base_ = Pose::Identity();
   Pose panda_flange_in_tcp_ = Pose::Identity();
-  /// Numeric IK: random in-limit configurations and their TCP poses, to start from.
-  std::vector<JointVector> seed_confs_;
-  std::vector<Pose> seed_poses_;
+  /// Generic IK: random in-limit configurations and their TCP poses, to start from (immutable,
+  /// shared by copies).
+  std::shared_ptr<const chain::SeedTable> seeds_;
   std::vector<Eigen::Vector3d> hand_corners_;  ///< the hand's bounding-box corners, TCP frame
   double tip_reach_ = 0.0;
   double finger_half_width_ = 0.0;
