@@ -257,6 +257,33 @@ void bindPlanner(py::module_& m) {
       .value("Exact", CollisionModel::Exact,
              "the robot's own collision shapes through FCL (`--exact-checks`)");
 
+  Params<RobotParams>(m, "RobotParams", "IK and grasp tuning of the robot (docs/robot.md).")
+      .field("panda_q7_samples", &RobotParams::panda_q7_samples,
+             "Panda: values of q7 tried per IK query")
+      .field("ik_restarts", &RobotParams::ik_restarts, "URDF arms: restarts per IK query")
+      .field("ik_iterations", &RobotParams::ik_iterations, "URDF arms: iterations per restart")
+      .field("ik_seed_table", &RobotParams::ik_seed_table,
+             "URDF arms: seed configurations sampled at construction")
+      .field("ik_stall_window", &RobotParams::ik_stall_window,
+             "URDF arms: iterations over which a restart's error must halve; 0: never")
+      .field("ik_self_motion_steps", &RobotParams::ik_self_motion_steps,
+             "redundant URDF arms: solutions walked along the self-motion per restart")
+      .field("ik_self_motion_step", &RobotParams::ik_self_motion_step,
+             "rad: largest joint change of a self-motion step")
+      .field("closed_form_ik", &RobotParams::closed_form_ik,
+             "URDF arms with the Panda's chain: closed-form IK")
+      .field("ik_tolerance", &RobotParams::ik_tolerance, "m and rad: a solution's largest TCP error")
+      .field("ik_distinct", &RobotParams::ik_distinct,
+             "rad: solutions closer than this count as one")
+      .field("grasp_clearance", &RobotParams::grasp_clearance,
+             "m: free space between each open finger and the object")
+      .field("cylinder_grasp_angles", &RobotParams::cylinder_grasp_angles,
+             "cylinders: grasp angles per full turn")
+      .field("fingertip_clearance", &RobotParams::fingertip_clearance,
+             "m: fingertips short of the face opposite the approached one")
+      .field("grasp_min_contact", &RobotParams::grasp_min_contact,
+             "m: least finger contact along the approach");
+
   Params<MotionParams>(m, "MotionParams", "Parameters of the motion planner (docs/motion.md).")
       .field("transit_timeout", &MotionParams::transit_timeout, "s of RRTConnect per TRANSIT")
       .field("transfer_timeout", &MotionParams::transfer_timeout, "s of RRTConnect per TRANSFER")
@@ -281,6 +308,7 @@ void bindPlanner(py::module_& m) {
       .field("grasp_attempts", &MotionParams::grasp_attempts,
              "grasps tried by SampleGraspConfs before giving up")
       .field("ik_solutions", &MotionParams::ik_solutions, "IK solutions asked for per object pose")
+      .field("robot", &MotionParams::robot, "IK and grasp tuning (RobotParams)")
       .field("shortcut", &MotionParams::shortcut, "shortcut RRTConnect's paths")
       .field("collision_model", &MotionParams::collision_model,
              "the state checks' geometry (`--exact-checks`: Exact)");

@@ -28,7 +28,8 @@ struct BenchOptions {
   bool uniform_orientations = false;
   bool no_simplify = false;
   bool exact_checks = false;
-  std::string shard;    ///< --shard I/N; empty: 1/1
+  std::string shard;  ///< --shard I/N; empty: 1/1
+  bool generic_ik = false;
   std::string log;      ///< empty: none
   std::string summary;  ///< empty: stdout
 };
@@ -76,6 +77,7 @@ int runBench(BenchOptions opts) {
   if (opts.exact_checks) opts.params.collision_model = CollisionModel::Exact;
   if (!opts.shard.empty())
     std::tie(opts.params.shard_index, opts.params.shard_count) = *parseShard(opts.shard);
+  opts.params.closed_form_ik = !opts.generic_ik;
   // Before hours of benchmarking, not after: the files it could not write.
   if (!opts.log.empty()) checkOutputPath(opts.log, "--log");
   if (!opts.summary.empty()) checkOutputPath(opts.summary, "--summary");
@@ -170,6 +172,7 @@ void addBench(CLI::App& app, int& status) {
                   "I/N: run only the I-th of N disjoint slices of the trials (trial t when t mod "
                   "N = I - 1), with the seeds of the whole run; merge the logs with bench-merge")
       ->check(CLI::Validator(shardError, "I/N"));
+  cmd->add_flag("--generic-ik", opts->generic_ik, kGenericIkHelp);
   cmd->add_option("--log", opts->log,
                   "OMPL benchmark log to write (for ompl_benchmark_statistics / Planner Arena)");
   cmd->add_option("--summary", opts->summary, "Markdown summary to write (default: stdout)");

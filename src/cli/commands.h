@@ -51,6 +51,11 @@ inline constexpr const char* kExactChecksHelp =
     "check the arm's states with its exact collision shapes through FCL (default: the "
     "conservative capsule model, ~20x faster; docs/motion.md)";
 
+/// Help of --generic-ik (plan and bench).
+inline constexpr const char* kGenericIkHelp =
+    "solve a URDF arm's IK with the generic solver even where its chain is the Panda's and the "
+    "closed form applies (docs/robot.md; the built-in Panda keeps its closed form)";
+
 /// `sast generate FAMILY [--seed N] [-o FILE]`: writes a problem of the paper's Fig. 4.
 void addGenerate(CLI::App& app, int& status);
 /// `sast view PROBLEM [PLAN] -o FILE.html`: the HTML replay.

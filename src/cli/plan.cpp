@@ -36,6 +36,7 @@ struct PlanOptions {
   bool no_motion_checks = false;
   bool uniform_orientations = false;
   bool exact_checks = false;
+  bool generic_ik = false;
   bool json = false;
   TimingParams timing;
 };
@@ -84,6 +85,7 @@ int runPlan(const PlanOptions& opts) {
   params.seed = opts.seed ? *opts.seed : std::random_device{}();
   params.motion_checks = !opts.no_motion_checks;
   if (opts.exact_checks) params.motion.collision_model = CollisionModel::Exact;
+  params.motion.robot.closed_form_ik = !opts.generic_ik;
 
   Sast planner(problem, params);
   SastResult result;
@@ -187,6 +189,7 @@ void addPlan(CLI::App& app, int& status) {
                 "paper's solution simplification)");
   cmd->add_flag("--uniform-orientations", opts->uniform_orientations, kUniformOrientationsHelp);
   cmd->add_flag("--exact-checks", opts->exact_checks, kExactChecksHelp);
+  cmd->add_flag("--generic-ik", opts->generic_ik, kGenericIkHelp);
   cmd->add_flag("--json", opts->json, kJsonHelp);
   cmd->add_flag("--no-motion-checks", opts->no_motion_checks,
                 "the paper's ablation: search without planning TRANSIT/TRANSFER, plan the "

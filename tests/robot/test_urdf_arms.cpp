@@ -161,6 +161,50 @@ TEST(UrdfArms, GenericIkOnSevenAndSixJoints) {
   const int trials = 40;
   EXPECT_GE(ikRoundTrip(seven, rng, trials, 2), trials * 85 / 100);
   EXPECT_GE(ikRoundTrip(six, rng, trials, 2), trials * 85 / 100);
+  // Eight, as the motion planner asks: the seeds, the restarts and the self-motion walks.
+  EXPECT_GE(ikRoundTrip(seven, rng, 20, 8), 20 * 85 / 100);
+}
+
+// One restart, random (no seeds): every solution beyond the first comes from walking the
+// 7-DOF arm's self-motion, and each is distinct, within limits and on the target.
+TEST(UrdfArms, GenericIkWalksTheSelfMotionOfARedundantArm) {
+  RobotParams p;
+  p.closed_form_ik = false;
+  p.ik_restarts = 1;
+  p.ik_seed_table = 0;
+  p.ik_iterations = 200;
+  p.ik_stall_window = 0;
+  Robot robot(test::pandaLikeSpec(), p);
+  std::mt19937_64 rng(13);
+  int walked = 0;
+  for (int t = 0; t < 20; ++t) {
+    JointVector q(robot.dof());
+    for (std::size_t i = 0; i < robot.dof(); ++i)
+      q[i] = std::uniform_real_distribution<double>(robot.lowerLimits()[i],
+                                                    robot.upperLimits()[i])(rng);
+    const Pose target = robot.tcpPose(q);
+    const auto solutions = robot.inverseKinematics(target, rng, 8);
+    EXPECT_LE(solutions.size(), 1u + p.ik_self_motion_steps);
+    if (solutions.size() > 1) ++walked;
+    for (std::size_t a = 0; a < solutions.size(); ++a) {
+      EXPECT_TRUE(robot.withinLimits(solutions[a]));
+      const Pose reached = robot.tcpPose(solutions[a]);
+      EXPECT_LT((reached.translation() - target.translation()).norm(), 1e-6);
+      EXPECT_LT(rotationAngle(reached, target), 1e-6);
+      for (std::size_t b = 0; b < a; ++b)
+        EXPECT_GE((solutions[a] - solutions[b]).cwiseAbs().maxCoeff(), p.ik_distinct);
+    }
+  }
+  EXPECT_GE(walked, 5);
+  // The 6-DOF arm has no self-motion: one restart, at most one solution.
+  Robot six(test::arm6MeshSpec(), p);
+  for (int t = 0; t < 5; ++t) {
+    JointVector q(six.dof());
+    for (std::size_t i = 0; i < six.dof(); ++i)
+      q[i] = std::uniform_real_distribution<double>(six.lowerLimits()[i],
+                                                    six.upperLimits()[i])(rng);
+    EXPECT_LE(six.inverseKinematics(six.tcpPose(q), rng, 8).size(), 1u);
+  }
 }
 
 TEST(UrdfArms, ProblemFileKeys) {

@@ -135,7 +135,8 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
       {"simplify BOOLEAN", boolean(params_.simplify)},
       {"uniform orientations BOOLEAN", boolean(params_.orientation == SampleOrientation::Uniform)},
       {"first seed INTEGER", std::to_string(params_.seed)},
-      {"exact checks BOOLEAN", boolean(params_.collision_model == CollisionModel::Exact)}};
+      {"exact checks BOOLEAN", boolean(params_.collision_model == CollisionModel::Exact)},
+      {"generic ik BOOLEAN", boolean(!params_.closed_form_ik)}};
   e.shard_index = params_.shard_index;
   e.shard_count = params_.shard_count;
 
@@ -159,7 +160,8 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
           {"threads", std::to_string(params_.threads)},
           {"simplify", boolean(params_.simplify)},
           {"uniform_orientations", boolean(params_.orientation == SampleOrientation::Uniform)},
-          {"exact_checks", boolean(params_.collision_model == CollisionModel::Exact)}};
+          {"exact_checks", boolean(params_.collision_model == CollisionModel::Exact)},
+          {"generic_ik", boolean(!params_.closed_form_ik)}};
       e.planners.push_back(std::move(p));
     }
   }
@@ -202,6 +204,7 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
         params.seed = seed;
         params.motion_checks = checks;
         params.motion.collision_model = params_.collision_model;
+        params.motion.robot.closed_form_ik = params_.closed_form_ik;
         Sast sast(problem, params);
         const ompl::machine::MemUsage_t memory_before = ompl::machine::getProcessMemoryUsage();
         SastResult result = sast.solve(interrupt, [&](const SastProgress& s) {

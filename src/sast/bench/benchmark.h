@@ -41,6 +41,9 @@ struct BenchParams {
   /// --exact-checks: CollisionModel::Exact (the robot's own shapes through FCL) instead of the
   /// capsule model in the motion planner's state checks
   CollisionModel collision_model = MotionParams{}.collision_model;
+  /// false (--generic-ik): URDF arms with the Panda's chain use the generic IK, not the closed
+  /// form (RobotParams::closed_form_ik; the built-in Panda keeps its closed form)
+  bool closed_form_ik = RobotParams{}.closed_form_ik;
 };
 
 /// Where a benchmark is.

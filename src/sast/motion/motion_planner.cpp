@@ -197,7 +197,7 @@ struct MotionPlanner::Impl {
   Impl(const Problem& p, MotionParams mp, std::uint64_t seed)
       : problem(p),
         params(mp),
-        robot(p.robot()),
+        robot(p.robot(), params.robot),
         scene(problem, robot, params.held_tolerance, params.collision_model),
         kinematics(robot) {
     const double c = params.transfer_clearance;

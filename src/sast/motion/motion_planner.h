@@ -59,6 +59,8 @@ struct MotionParams {
   int grasp_attempts =
       20;                ///< grasps tried by sampleGraspConfs (best ranked first) before giving up
   int ik_solutions = 8;  ///< IK solutions asked for per object pose
+  /// The robot's IK and grasp tuning (the generic IK of URDF arms, the Panda's q7 samples).
+  RobotParams robot;
   bool shortcut = true;  ///< shortcut RRTConnect's path (OMPL PathSimplifier)
   /// The state checks' geometry: the conservative capsule model (fast) or the exact shapes.
   CollisionModel collision_model = CollisionModel::Capsules;
