@@ -49,7 +49,7 @@ struct Settings {
   int stall_window = 5;
   int self_motion_steps = 3;
   double self_motion_step = 0.3;  ///< rad (m): the largest joint change of one walk step
-  double converged = 1e-9;        ///< m and rad: the pose error at which a descent stops
+  double converged = 1e-8;        ///< m and rad: the pose error at which a descent stops
 };
 
 /// Configurations sampled once, uniformly within the limits, with their TCP poses, indexed by a
