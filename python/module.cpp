@@ -272,7 +272,8 @@ void bindPlanner(py::module_& m) {
              "rad: largest joint change of a self-motion step")
       .field("closed_form_ik", &RobotParams::closed_form_ik,
              "URDF arms with the Panda's chain: closed-form IK")
-      .field("ik_tolerance", &RobotParams::ik_tolerance, "m and rad: a solution's largest TCP error")
+      .field("ik_tolerance", &RobotParams::ik_tolerance,
+             "m and rad: a solution's largest TCP error")
       .field("ik_distinct", &RobotParams::ik_distinct,
              "rad: solutions closer than this count as one")
       .field("grasp_clearance", &RobotParams::grasp_clearance,

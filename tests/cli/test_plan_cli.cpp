@@ -147,7 +147,8 @@ TEST_F(PlanCli, ThePlanFileRecordsTheVersionAndEveryParameterOfTheRun) {
 
   // --no-simplify: no simplification parameters; the flags that set enumerations by name.
   ASSERT_EQ(
-      plan(kData + "swap2.yaml --seed 3 --threads 1 --no-simplify --exact-checks -o " + plan_file),
+      plan(kData + "swap2.yaml --seed 3 --threads 1 --no-simplify --exact-checks --generic-ik -o " +
+           plan_file),
       0)
       << out;
   const Plan raw = loadPlan(plan_file, problem);
@@ -155,6 +156,7 @@ TEST_F(PlanCli, ThePlanFileRecordsTheVersionAndEveryParameterOfTheRun) {
   ASSERT_TRUE(raw_verdict.valid) << raw_verdict.message;
   const std::map<std::string, ParameterValue> r(raw.parameters.begin(), raw.parameters.end());
   EXPECT_EQ(r.at("motion.collision_model"), ParameterValue(std::string("exact")));
+  EXPECT_EQ(r.at("motion.robot.closed_form_ik"), ParameterValue(false));
   EXPECT_EQ(r.at("timing.velocity_scale"), ParameterValue(1.0));
   EXPECT_EQ(r.count("simplify.time_limit"), 0u);
   EXPECT_EQ(r.size(), runParameters(SastParams{}).size() + runParameters(TimingParams{}).size());

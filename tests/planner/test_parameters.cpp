@@ -24,14 +24,16 @@ TEST(RunParameters, EveryFieldByDottedKeyWithItsValueAndType) {
   search.motion.grasp_attempts = 7;
   search.motion.collision_model = CollisionModel::Exact;
   search.motion.shortcut = false;
+  search.motion.robot.closed_form_ik = false;
   search.sampler.orientation = SampleOrientation::Uniform;
   search.sampler.queue_size = 9;
   search.motion_checks = false;
   search.seed = 99;
   const RunParameters p = runParameters(search);
   const auto m = byKey(p);
-  // time_limit, 14 motion fields, 7 sampler fields, motion_checks, move_attempts; not the seed.
-  EXPECT_EQ(p.size(), 24u);
+  // time_limit, 14 motion fields and 14 of its robot's, 7 sampler fields, motion_checks,
+  // move_attempts; not the seed.
+  EXPECT_EQ(p.size(), 38u);
   EXPECT_EQ(p.front().first, "time_limit");
   EXPECT_EQ(m.at("time_limit"), ParameterValue(42.5));
   EXPECT_EQ(m.at("motion.resolution"), ParameterValue(MotionParams{}.resolution));
@@ -39,6 +41,9 @@ TEST(RunParameters, EveryFieldByDottedKeyWithItsValueAndType) {
   EXPECT_EQ(m.at("motion.grasp_attempts"), ParameterValue(std::int64_t{7}));
   EXPECT_EQ(m.at("motion.collision_model"), ParameterValue(std::string("exact")));
   EXPECT_EQ(m.at("motion.shortcut"), ParameterValue(false));
+  EXPECT_EQ(m.at("motion.robot.closed_form_ik"), ParameterValue(false));
+  EXPECT_EQ(m.at("motion.robot.ik_seed_table"), ParameterValue(std::int64_t{20000}));
+  EXPECT_EQ(m.at("motion.robot.ik_self_motion_step"), ParameterValue(0.3));
   EXPECT_EQ(m.at("sampler.orientation"), ParameterValue(std::string("uniform")));
   EXPECT_EQ(m.at("sampler.queue_size"), ParameterValue(std::int64_t{9}));
   EXPECT_EQ(m.at("sampler.threads"), ParameterValue(std::int64_t{1}));
@@ -52,7 +57,7 @@ TEST(RunParameters, EveryFieldByDottedKeyWithItsValueAndType) {
   simplify.time_limit = 3;
   simplify.motion.resolution = 0.02;
   const auto s = byKey(runParameters(simplify));
-  EXPECT_EQ(s.size(), 16u);
+  EXPECT_EQ(s.size(), 30u);
   EXPECT_EQ(s.at("simplify.attempts"), ParameterValue(std::int64_t{2}));
   EXPECT_EQ(s.at("simplify.time_limit"), ParameterValue(3.0));
   EXPECT_EQ(s.at("simplify.motion.resolution"), ParameterValue(0.02));

@@ -201,8 +201,8 @@ TEST(UrdfArms, GenericIkWalksTheSelfMotionOfARedundantArm) {
   for (int t = 0; t < 5; ++t) {
     JointVector q(six.dof());
     for (std::size_t i = 0; i < six.dof(); ++i)
-      q[i] = std::uniform_real_distribution<double>(six.lowerLimits()[i],
-                                                    six.upperLimits()[i])(rng);
+      q[i] =
+          std::uniform_real_distribution<double>(six.lowerLimits()[i], six.upperLimits()[i])(rng);
     EXPECT_LE(six.inverseKinematics(six.tcpPose(q), rng, 8).size(), 1u);
   }
 }

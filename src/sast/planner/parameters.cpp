@@ -34,6 +34,23 @@ const char* collisionModelName(CollisionModel m) {
   return m == CollisionModel::Exact ? "exact" : "capsules";
 }
 
+void record(Recorder r, const RobotParams& p) {
+  r.integer("panda_q7_samples", p.panda_q7_samples);
+  r.integer("ik_restarts", p.ik_restarts);
+  r.integer("ik_iterations", p.ik_iterations);
+  r.integer("ik_seed_table", p.ik_seed_table);
+  r.integer("ik_stall_window", p.ik_stall_window);
+  r.integer("ik_self_motion_steps", p.ik_self_motion_steps);
+  r.real("ik_self_motion_step", p.ik_self_motion_step);
+  r.flag("closed_form_ik", p.closed_form_ik);
+  r.real("ik_tolerance", p.ik_tolerance);
+  r.real("ik_distinct", p.ik_distinct);
+  r.real("grasp_clearance", p.grasp_clearance);
+  r.integer("cylinder_grasp_angles", p.cylinder_grasp_angles);
+  r.real("fingertip_clearance", p.fingertip_clearance);
+  r.real("grasp_min_contact", p.grasp_min_contact);
+}
+
 void record(Recorder r, const MotionParams& m) {
   r.real("transit_timeout", m.transit_timeout);
   r.real("transfer_timeout", m.transfer_timeout);
@@ -49,6 +66,7 @@ void record(Recorder r, const MotionParams& m) {
   r.integer("ik_solutions", m.ik_solutions);
   r.flag("shortcut", m.shortcut);
   r.name("collision_model", collisionModelName(m.collision_model));
+  record(r.nested("robot"), m.robot);
 }
 
 void record(Recorder r, const SamplerParams& s) {

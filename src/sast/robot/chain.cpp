@@ -32,8 +32,7 @@ constexpr int kRings = 1;
 
 }  // namespace
 
-Joint::Joint(const Pose& before_, const Eigen::Vector3d& axis_, bool prismatic_,
-             std::size_t index_)
+Joint::Joint(const Pose& before_, const Eigen::Vector3d& axis_, bool prismatic_, std::size_t index_)
     : before(before_), axis(axis_.normalized()), prismatic(prismatic_), index(index_) {
   b = before.linear();
   bk = b * cross(axis);
@@ -68,7 +67,8 @@ Eigen::Matrix<float, 12, 1> SeedTable::key(const Pose& p) const {
   Eigen::Matrix<float, 12, 1> k;
   k.head<3>() = p.translation().cast<float>();
   const Eigen::Matrix3d r = p.linear();
-  k.tail<9>() = kRotationScale * Eigen::Map<const Eigen::Matrix<double, 9, 1>>(r.data()).cast<float>();
+  k.tail<9>() =
+      kRotationScale * Eigen::Map<const Eigen::Matrix<double, 9, 1>>(r.data()).cast<float>();
   return k;
 }
 
@@ -179,7 +179,7 @@ constexpr double kNullDamping = 1e-10;
 // descent spends most iterations, from its skew part without trigonometry.
 Eigen::Vector3d rotationVector(const Eigen::Matrix3d& r) {
   const Eigen::Vector3d v(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));  // 2 sin(a) u
-  const double c = 0.5 * (r.trace() - 1);                                             // cos(a)
+  const double c = 0.5 * (r.trace() - 1);                                            // cos(a)
   if (c > 0.999) return (0.5 + v.squaredNorm() / 48) * v;  // a / sin(a) ~ 1 + sin(a)^2 / 6
   const Eigen::AngleAxisd a(r);
   return a.angle() * a.axis();
@@ -192,8 +192,8 @@ class Descent {
   using Vec = Eigen::Matrix<double, N, 1>;
   using Jac = Eigen::Matrix<double, 6, N>;
 
-  Descent(const Chain& chain, const JointVector& lower, const JointVector& upper,
-          const Settings& s, const Pose& target)
+  Descent(const Chain& chain, const JointVector& lower, const JointVector& upper, const Settings& s,
+          const Pose& target)
       : chain_(chain),
         lower_(lower),
         upper_(upper),
@@ -338,11 +338,9 @@ void solve(const Chain& chain, const SeedTable& seeds, const JointVector& lower,
            const std::function<bool(const JointVector&)>& accept) {
   switch (chain.dof) {
     case 6:
-      return solveWith<6>(chain, seeds, lower, upper, settings, target, rng, max_solutions,
-                          accept);
+      return solveWith<6>(chain, seeds, lower, upper, settings, target, rng, max_solutions, accept);
     case 7:
-      return solveWith<7>(chain, seeds, lower, upper, settings, target, rng, max_solutions,
-                          accept);
+      return solveWith<7>(chain, seeds, lower, upper, settings, target, rng, max_solutions, accept);
     default:
       return solveWith<Eigen::Dynamic>(chain, seeds, lower, upper, settings, target, rng,
                                        max_solutions, accept);

@@ -85,8 +85,8 @@ class SeedTable {
  private:
   Eigen::Matrix<float, 12, 1> key(const Pose& p) const;
   Eigen::Vector3i cellOf(const Eigen::Vector3f& p) const;
-  Eigen::MatrixXd confs_;                           ///< one configuration per column, by cell
-  Eigen::Matrix<float, 12, Eigen::Dynamic> keys_;  ///< position, then scaled rotation, by cell
+  Eigen::MatrixXd confs_;                             ///< one configuration per column, by cell
+  Eigen::Matrix<float, 12, Eigen::Dynamic> keys_;     ///< position, then scaled rotation, by cell
   Eigen::Vector3f origin_ = Eigen::Vector3f::Zero();  ///< the grid's lowest corner
   Eigen::Vector3i cells_ = Eigen::Vector3i::Zero();   ///< cells along x, y, z
   std::vector<std::size_t> start_;  ///< the first seed of each cell (x fastest), then size()

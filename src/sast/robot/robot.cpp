@@ -673,8 +673,9 @@ std::vector<JointVector> Robot::numericIk(const Pose& tcp_world, std::mt19937_64
   settings.self_motion_step = params_.ik_self_motion_step;
   settings.converged = params_.ik_tolerance * 0.1;  // a margin for DART's FK check
   std::vector<JointVector> solutions;
-  chain::solve(*chain_, *seeds_, lower_, upper_, settings, tcp_world, rng, max_solutions,
-               [&](const JointVector& q) { return acceptSolution(*this, q, tcp_world, solutions); });
+  chain::solve(
+      *chain_, *seeds_, lower_, upper_, settings, tcp_world, rng, max_solutions,
+      [&](const JointVector& q) { return acceptSolution(*this, q, tcp_world, solutions); });
   return solutions;
 }
 
