@@ -64,9 +64,9 @@ void record(Recorder r, const MotionParams& m) {
   r.real("straight_tolerance", m.straight_tolerance);
   r.integer("grasp_attempts", m.grasp_attempts);
   r.integer("ik_solutions", m.ik_solutions);
+  record(r.nested("robot"), m.robot);
   r.flag("shortcut", m.shortcut);
   r.name("collision_model", collisionModelName(m.collision_model));
-  record(r.nested("robot"), m.robot);
 }
 
 void record(Recorder r, const SamplerParams& s) {
