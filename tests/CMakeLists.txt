@@ -1,5 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
-include(GoogleTest)
+# The C++ tests (GoogleTest) unless SAST_CXX_TESTS is OFF; the Python module's are in python/.
+if(SAST_CXX_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
 
 # sast_test(NAME [LABEL fast|e2e] [TIMEOUT S] SOURCES...): one GoogleTest executable, its tests
 # registered with CTest under LABEL (default fast) with a per-test TIMEOUT (default 300 s: generous for a loaded machine).
@@ -16,6 +20,9 @@ function(sast_test name)
   endif()
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE sast::sast GTest::gtest_main)
+  if(SAST_SANITIZE)
+    target_link_libraries(${name} PRIVATE sast_sanitize_options)
+  endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE
@@ -34,15 +41,13 @@ function(sast_uses_bench_db name)
     OMPL_BENCHMARK_STATISTICS="${OMPL_BENCHMARK_STATISTICS}" SQLITE3="${SQLITE3}")
 endfunction()
 
-add_subdirectory(core)
-add_subdirectory(io)
-add_subdirectory(problems)
-add_subdirectory(robot)
-add_subdirectory(sim)
-add_subdirectory(cli)
-add_subdirectory(validate)
+if(SAST_CXX_TESTS)
+  foreach(dir core io problems robot sim cli validate planner)
+    add_subdirectory(${dir})
+  endforeach()
+endif()
+# C++ tests (when SAST_CXX_TESTS) and more: the TRANSIT benchmark program, bench/plot's test.
 add_subdirectory(motion)
-add_subdirectory(planner)
 add_subdirectory(bench)
 if(SAST_WITH_VIEWER AND SAST_BROWSER_TESTS)
   add_subdirectory(view)

@@ -4,4 +4,7 @@ set_target_properties(sast_cli PROPERTIES OUTPUT_NAME sast RUNTIME_OUTPUT_DIRECT
 target_include_directories(sast_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(sast_cli PRIVATE -Wall -Wextra)
 target_link_libraries(sast_cli PRIVATE sast::sast CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+if(SAST_SANITIZE)
+  target_link_libraries(sast_cli PRIVATE sast_sanitize_options)
+endif()
 install(TARGETS sast_cli)

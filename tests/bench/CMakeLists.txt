@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
-sast_test(test_bench LABEL e2e TIMEOUT 600 test_bench_log.cpp)
-add_dependencies(test_bench sast_cli)  # the log test runs the built executable
-sast_uses_bench_db(test_bench)
+if(SAST_CXX_TESTS)
+  sast_test(test_bench LABEL e2e TIMEOUT 600 test_bench_log.cpp)
+  add_dependencies(test_bench sast_cli)  # the log test runs the built executable
+  sast_uses_bench_db(test_bench)
+endif()
 
 # bench/plot (python3-matplotlib) on a tiny real benchmark's log.
 add_test(NAME bench_plot COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
