@@ -5,7 +5,11 @@ if(SAST_CXX_TESTS)
   sast_uses_bench_db(test_bench)
 endif()
 
-# bench/plot (python3-matplotlib) on a tiny real benchmark's log.
+# bench/plot (python3-matplotlib) on a tiny real benchmark's log; not in the sanitized tree,
+# whose tests are the C++ ones (scripts/test runs this one in build/).
+if(SAST_SANITIZE)
+  return()
+endif()
 add_test(NAME bench_plot COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                                  ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.py)
 set_tests_properties(bench_plot PROPERTIES
