@@ -31,13 +31,19 @@ endif()
 option(SAST_WITH_PYTHON "Build the Python module sast (python/: needs pybind11-dev)" ${pybind11_FOUND})
 # With BUILD_TESTING: the GoogleTest programs of tests/. OFF keeps the tests that are not C++
 # (Python, bench/plot, browser), which run this tree's module and `sast`: scripts/test's full
-# run builds build/ so and runs the C++ suite in the sanitized tree (scripts/sanitize).
+# run configures build/ so and runs the C++ suite in the sanitized tree (scripts/sanitize).
 option(SAST_CXX_TESTS "Build and register the C++ tests (GoogleTest)" ON)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer (GCC) for every target of the tree, and their
 # runtime options and suppressions (tests/sanitize/) for every test: scripts/sanitize.
 option(SAST_SANITIZE "Build with ASan + UBSan and run the tests under them" OFF)
 if(SAST_SANITIZE)
+  # -O1 -g1 after the build type's -O2 -g: GCC's line tables without the rest of the debug
+  # information, which is all a report's stack trace needs (function, file, line), and about
+  # half the compile time of -O2 -g (docs/journal/2026-12-18-sanitize.md).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(-fsanitize=address,undefined)
   # EIGEN_MALLOC_ALREADY_ALIGNED=1: Eigen chooses its allocator by __SANITIZE_ADDRESS__ (Eigen/
   # src/Core/util/Memory.h): under ASan it stores an offset before every aligned block
   # (handmade_aligned_malloc/free), while Debian's DART and OMPL, built without ASan, use plain
@@ -45,13 +51,7 @@ if(SAST_SANITIZE)
   # and our code frees (or the reverse) is then freed with the wrong function: ASan reports a
   # heap-buffer-overflow in Eigen's aligned free (issue 15). Defining it keeps both sides on
   # malloc/free, exactly as in the ordinary build; it is true on glibc/x86-64.
-  # -O1 -g1 after the build type's -O2 -g: GCC's line tables without the rest of the debug
-  # information, which is all a report's stack trace needs (function, file, line), and about
-  # half the compile time of -O2 -g (docs/journal/2026-12-18-sanitize.md).
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -O1 -g1)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
-  add_link_options(-fsanitize=address,undefined)
   # The runtimes' options and suppressions, compiled into `sast` and the test programs.
   add_library(sast_sanitize_options OBJECT tests/sanitize/options.cpp)
   target_compile_definitions(sast_sanitize_options PRIVATE

@@ -18,6 +18,11 @@ function(sast_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  if(SAST_SANITIZE)
+    # Under ASan + UBSan (-O1) a test takes about 3 times the CPU
+    # (docs/journal/2026-12-18-sanitize.md).
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 3")
+  endif()
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE sast::sast GTest::gtest_main)
   if(SAST_SANITIZE)
