@@ -434,6 +434,10 @@ void bindPlanner(py::module_& m) {
              "SampleGraspConfs + motion rounds per replanned step")
       .field("time_limit", &SimplifyParams::time_limit,
              "s: no further change is tried after it (`--simplify-time`); 0: no limit")
+      .field("aside_draws", &SimplifyParams::aside_draws,
+             "poses drawn per run of three or more moves of an object, to set it aside in one")
+      .field("aside_tries", &SimplifyParams::aside_tries,
+             "of those collision-free, the roomiest tried as changes")
       .field("motion", &SimplifyParams::motion,
              "motion planning of replanned steps (MotionParams; `sast plan` uses the search's)");
 
@@ -455,6 +459,9 @@ void bindPlanner(py::module_& m) {
       .readonly("memo_hits", &SimplifyReport::memo_hits)
       .readonly("motion_plans", &SimplifyReport::motion_plans)
       .readonly("reused_steps", &SimplifyReport::reused_steps)
+      .readonly("aside_draws", &SimplifyReport::aside_draws)
+      .readonly("aside_tried", &SimplifyReport::aside_tried)
+      .readonly("aside_kept", &SimplifyReport::aside_kept)
       .readonly("stopped", &SimplifyReport::stopped);
 
   py::class_<PlanSimplifier>(m, "PlanSimplifier",

@@ -57,7 +57,7 @@ TEST(RunParameters, EveryFieldByDottedKeyWithItsValueAndType) {
   simplify.time_limit = 3;
   simplify.motion.resolution = 0.02;
   const auto s = byKey(runParameters(simplify));
-  EXPECT_EQ(s.size(), 30u);
+  EXPECT_EQ(s.size(), 32u);
   EXPECT_EQ(s.at("simplify.attempts"), ParameterValue(std::int64_t{2}));
   EXPECT_EQ(s.at("simplify.time_limit"), ParameterValue(3.0));
   EXPECT_EQ(s.at("simplify.motion.resolution"), ParameterValue(0.02));

@@ -27,9 +27,9 @@ Pose at(double x, double y, double z) { return poseFromXyzRpy({x, y, z}, {0, 0, 
 const Pose kBottom = at(0.50, 0.00, 0.025), kTop = at(0.50, 0.00, 0.075);
 const Pose kT1 = at(0.45, 0.15, 0.025), kT2 = at(0.45, -0.15, 0.025), kT3 = at(0.58, 0.15, 0.025);
 
-/// The arrangements from the start through each move (object, new pose) in turn.
-std::vector<Arrangement> chain(const std::vector<std::pair<int, Pose>>& moves) {
-  std::vector<Arrangement> out{problem().start()};
+/// The arrangements of `p` from its start through each move (object, new pose) in turn.
+std::vector<Arrangement> chain(const Problem& p, const std::vector<std::pair<int, Pose>>& moves) {
+  std::vector<Arrangement> out{p.start()};
   for (const auto& [object, pose] : moves) {
     out.push_back(out.back());
     out.back()[static_cast<std::size_t>(object)] = pose;
@@ -49,13 +49,13 @@ std::vector<int> objects(const Plan& plan) {
 
 /// The validator's full verdict, physics replay included: for the hand-made inputs and the
 /// simplified plans, whose replanned motions come from the motion planner.
-void expectValid(const Plan& plan) {
-  const ValidationResult v = validatePlan(problem(), plan);
+void expectValid(const Plan& plan, const Problem& p = problem()) {
+  const ValidationResult v = validatePlan(p, plan);
   EXPECT_TRUE(v.valid) << v.message;
 }
 
-Plan simplify(const Plan& plan, SimplifyReport& report) {
-  PlanSimplifier simplifier(problem());
+Plan simplify(const Plan& plan, SimplifyReport& report, const Problem& p = problem()) {
+  PlanSimplifier simplifier(p);
   Plan out = simplifier.simplify(plan, 1, &report);
   std::cout << simplifySummary(report) << "\n";
   return out;
@@ -64,7 +64,8 @@ Plan simplify(const Plan& plan, SimplifyReport& report) {
 TEST(Simplify, MergesTwoMovesOfAnObjectInARow) {
   // c1 is put down twice on its way aside.
   const Plan plan = test::handPlan(
-      problem(), chain({{kC1, kT1}, {kC1, kT3}, {kC0, kT2}, {kC1, kBottom}, {kC0, kTop}}));
+      problem(),
+      chain(problem(), {{kC1, kT1}, {kC1, kT3}, {kC0, kT2}, {kC1, kBottom}, {kC0, kTop}}));
   expectValid(plan);
   SimplifyReport report;
   const Plan out = simplify(plan, report);
@@ -93,7 +94,7 @@ TEST(Simplify, AMoveThereAndBackGoesEntirely) {
   // c1 goes to T1 and back onto c0 (a null move once merged), then on as in the shortest plan.
   std::vector<std::pair<int, Pose>> moves = {{kC1, at(0.40, 0.10, 0.025)}, {kC1, kTop}};
   moves.insert(moves.end(), kShortest.begin(), kShortest.end());
-  const Plan plan = test::handPlan(problem(), chain(moves));
+  const Plan plan = test::handPlan(problem(), chain(problem(), moves));
   expectValid(plan);
   SimplifyReport report;
   const Plan out = simplify(plan, report);
@@ -104,7 +105,7 @@ TEST(Simplify, AMoveThereAndBackGoesEntirely) {
 }
 
 TEST(Simplify, RemovesAMoveThatPlacesWhereItPicks) {
-  const Plan shortest = test::handPlan(problem(), chain(kShortest));
+  const Plan shortest = test::handPlan(problem(), chain(problem(), kShortest));
   // After step 0 the hand still holds c1 at T3: pick it there and put it back.
   Plan plan = shortest;
   const JointVector q = shortest.steps[0].transfer.back();
@@ -122,7 +123,7 @@ TEST(Simplify, RemovesAMoveThatPlacesWhereItPicks) {
 }
 
 TEST(Simplify, KeepsAPlanWithoutRedundantMoves) {
-  const Plan plan = test::handPlan(problem(), chain(kShortest));
+  const Plan plan = test::handPlan(problem(), chain(problem(), kShortest));
   SimplifyReport report;
   const Plan out = simplify(plan, report);
   EXPECT_EQ(report.kept, 0);
@@ -139,7 +140,8 @@ TEST(Simplify, KeepsAPlanWithoutRedundantMoves) {
 
 TEST(Simplify, StopsAtItsTimeLimitWithTheBestPlanSoFar) {
   const Plan plan = test::handPlan(
-      problem(), chain({{kC1, kT1}, {kC1, kT3}, {kC0, kT2}, {kC1, kBottom}, {kC0, kTop}}));
+      problem(),
+      chain(problem(), {{kC1, kT1}, {kC1, kT3}, {kC0, kT2}, {kC1, kBottom}, {kC0, kTop}}));
   SimplifyParams params;
   params.time_limit = 1e-9;  // over before the first change is tried
   PlanSimplifier simplifier(problem(), params);
@@ -149,6 +151,46 @@ TEST(Simplify, StopsAtItsTimeLimitWithTheBestPlanSoFar) {
   EXPECT_EQ(report.tried, 0);
   EXPECT_EQ(out.stats.length, 5);
   expectValid(out);
+}
+
+// A move that takes a third place: c2 (on top) goes aside to A, then onto c1 set aside at B, then
+// to the bottom. No change between the plan's own poses is valid: c2 cannot go straight onto
+// c1 at B before c1 is there, nor stay at A, where c0 goes; c0 cannot go straight to the top
+// (nothing under it, or c2 still coming to the bottom where c0 is); c1 cannot stay under c2
+// and on c0. One new pose for c2, clear of A and B, gives the fewest moves: every cube twice.
+TEST(Simplify, APlanThatNeedsAThirdPlaceGetsOneAndBecomesTheShortest) {
+  const Problem reverse3 = loadProblem(std::string(SAST_TEST_DATA) + "/planner/reverse3.yaml");
+  constexpr int kC2 = 2;
+  const Pose kA = at(0.50, 0.15, 0.025), kB = at(0.50, -0.15, 0.025);
+  const Plan plan = test::handPlan(reverse3, chain(reverse3, {{kC2, kA},
+                                                              {kC1, kB},
+                                                              {kC2, at(0.50, -0.15, 0.075)},
+                                                              {kC0, kA},
+                                                              {kC2, at(0.50, 0.00, 0.025)},
+                                                              {kC1, at(0.50, 0.00, 0.075)},
+                                                              {kC0, at(0.50, 0.00, 0.125)}}));
+  expectValid(plan, reverse3);
+
+  SimplifyParams without;
+  without.aside_draws = 0;
+  SimplifyReport report;
+  EXPECT_EQ(PlanSimplifier(reverse3, without).simplify(plan, 1, &report).stats.length, 7);
+  EXPECT_EQ(report.kept, 0);
+  EXPECT_EQ(report.aside_draws, 0u);
+
+  const Plan out = simplify(plan, report, reverse3);
+  EXPECT_EQ(objects(out), (std::vector<int>{kC2, kC1, kC0, kC2, kC1, kC0}));
+  EXPECT_EQ(report.aside_kept, 1);
+  EXPECT_EQ(report.kept, 1);
+  EXPECT_GE(report.aside_tried, 1);
+  EXPECT_GT(report.aside_draws, 0u);
+  ASSERT_EQ(out.arrangements.size(), 7u);
+  const Pose& x = out.arrangements[1][kC2];  // the new place, on the table clear of A and B
+  EXPECT_NEAR(x.translation().z(), 0.025, 1e-3);
+  EXPECT_GT((x.translation() - kA.translation()).head<2>().norm(), 0.05);
+  EXPECT_GT((x.translation() - kB.translation()).head<2>().norm(), 0.05);
+  EXPECT_TRUE(approxEqual(out.arrangements.back(), reverse3.goal()));
+  expectValid(out, reverse3);
 }
 
 // Issue 12's properties on plans of the planner: the shortest plan (reverse3: every cube moves

@@ -90,6 +90,8 @@ void record(Recorder r, const SastParams& search) {
 void record(Recorder r, const SimplifyParams& simplify) {
   r.integer("attempts", simplify.attempts);
   r.real("time_limit", simplify.time_limit);
+  r.integer("aside_draws", simplify.aside_draws);
+  r.integer("aside_tries", simplify.aside_tries);
   record(r.nested("motion"), simplify.motion);
 }
 

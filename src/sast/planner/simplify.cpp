@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 
 #include "sast/planner/parameters.h"
 #include "sast/planner/sampler.h"
@@ -31,6 +33,8 @@ class Stopwatch {
 /// The random stream of makeRng() the simplifier draws grasps from (0 is the search's, 1 + t
 /// its sampler threads').
 constexpr std::uint64_t kSimplifyStream = 1ull << 32;
+/// The stream of the aside poses' draws: grasps are drawn as before wherever no aside pose is.
+constexpr std::uint64_t kAsideStream = kSimplifyStream + 1;
 
 /// Poses closer than this (m and rad) are the same (the paper: pick and place "exactly the
 /// same"); arrangements too, pose by pose.
@@ -47,17 +51,19 @@ std::string simplifySummary(const SimplifyReport& r) {
       "{:.2f}; {} changes tried, {} kept: {} collide, {} unstable, {} without motion; {} "
       "Stable() calls ({} physics steps), {} memoised verdicts, {} motion plans, {} steps "
       "replanned between their "
-      "own confs{}",
+      "own confs; {} aside poses drawn, {} changes to one tried, {} kept{}",
       r.time, r.collision_time, r.stability_time, r.motion_time, r.tried, r.kept, r.collide,
       r.unstable, r.no_motion, r.stability_checks, r.stability_steps, r.memo_hits, r.motion_plans,
-      r.reused_steps, r.stopped ? "; stopped early" : "");
+      r.reused_steps, r.aside_draws, r.aside_tried, r.aside_kept,
+      r.stopped ? "; stopped early" : "");
 }
 
 /// A shortened plan: its arrangements, and for each of its steps the plan's step it stems from.
 /// Every arrangement is one of the plan's (`base`) with at most one object (`object`) moved.
 struct PlanSimplifier::Candidate {
-  int object = -1;  ///< the object whose moves changed
-  int removed = 0;  ///< moves fewer than the plan
+  int object = -1;     ///< the object whose moves changed
+  int removed = 0;     ///< moves fewer than the plan
+  bool aside = false;  ///< `object` goes to a pose drawn for it (PlanSimplifier::asides())
   std::vector<Arrangement> arrangements;
   std::vector<std::size_t> base;    ///< per arrangement: the plan's arrangement it differs from
   std::vector<bool> changed;        ///< per arrangement: differs from its base (in `object`)
@@ -201,6 +207,114 @@ std::vector<PlanSimplifier::Candidate> PlanSimplifier::changes(const Plan& plan)
     if (x.removed != y.removed) return x.removed > y.removed;
     return x.changes() < y.changes();
   });
+  return out;
+}
+
+// For each object o and each run of its moves m_a..m_b with at least one more of its moves
+// between (a + 2 <= b): o goes to a drawn pose X in m_a and from X to its pose after m_b in m_b,
+// its moves between gone, everything else as in the plan. This is not in the paper, whose
+// simplification only removes moves between the plan's own poses: on reverse, 4 of 20 plans
+// stayed above the 12 moves of docs/problems.md because one cube went to a first place, then a
+// second, then home, where neither place serves for the whole time (the first blocks a later
+// move, the second is taken until then), and the plan needs a third (journals
+// 2026-12-15-simplify-speed and 2026-12-18-aside). X is drawn like SampleArrangement's poses
+// (centre uniform over the workspace's x-y bounds, orientation turned by a uniform angle about
+// the vertical), but from one of o's own poses between m_a and m_b: its height and the face it
+// shows are those of a pose that rested in the plan, o was placed there and picked from there,
+// so on a flat table X rests too and keeps o's grasps from above. SampleArrangement settles its
+// draws instead; here the other objects must not move, and the checks of every change refuse
+// an X that does not rest (a pose that was on another object, or one on an obstacle). Of the
+// draws collision-free in every arrangement with o at X, the roomiest are tried first (the
+// least gap between bounding spheres, to any other object in any of those arrangements, up to
+// o's own bounding radius: room for the fingers at X and at its neighbours), then the nearest
+// the robot's base; one whose two moves find no grasp configurations (SampleGraspConfs, P -> X
+// in the plan's arrangement before m_a, X -> Q in the changed one before m_b) is passed over.
+template <class Stop>
+std::vector<PlanSimplifier::Candidate> PlanSimplifier::asides(const Plan& plan, const Stop& stop) {
+  std::vector<Candidate> out;
+  const std::size_t n = plan.steps.size();
+  const Workspace& workspace = problem_.workspace();
+  const Eigen::Vector3d base = problem_.robot().base.translation();
+  std::vector<double> radius;
+  for (const Object& object : problem_.objects())
+    radius.push_back(object.shape.halfExtents().norm());
+  std::uniform_real_distribution<double> unit(0.0, 1.0), yaw(-M_PI, M_PI);
+  for (int object = 0; object < static_cast<int>(radius.size()); ++object) {
+    const std::size_t o = static_cast<std::size_t>(object);
+    std::vector<std::size_t> moves;
+    for (std::size_t k = 0; k < n; ++k)
+      if (plan.steps[k].object == object) moves.push_back(k);
+    for (std::size_t a = 0; a + 2 < moves.size(); ++a) {
+      for (std::size_t b = a + 2; b < moves.size(); ++b) {
+        const std::size_t first = moves[a], last = moves[b];
+        std::vector<const Pose*> rests;  // o's poses from m_a to m_b
+        for (std::size_t j = a; j < b; ++j) rests.push_back(&plan.arrangements[moves[j] + 1][o]);
+        struct Drawn {
+          double room, reach;
+          Candidate change;
+          std::size_t back;  // the changed arrangement before m_b
+        };
+        std::vector<Drawn> drawn;
+        for (int d = 0; d < params_.aside_draws && !stop(); ++d) {
+          ++report_.aside_draws;
+          const Pose& rest =
+              *rests[std::uniform_int_distribution<std::size_t>(0, rests.size() - 1)(aside_rng_)];
+          Pose x = rest;
+          for (int i = 0; i < 2; ++i)
+            x.translation()[i] =
+                workspace.min[i] + unit(aside_rng_) * (workspace.max[i] - workspace.min[i]);
+          x.linear() =
+              Eigen::AngleAxisd(yaw(aside_rng_), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+              rest.linear();
+          Drawn draw{std::numeric_limits<double>::infinity(),
+                     (x.translation() - base).head<2>().norm(), Candidate{}, 0};
+          Candidate& c = draw.change;
+          c.object = object;
+          c.removed = static_cast<int>(b - a) - 1;
+          c.aside = true;
+          c.push(plan, plan.arrangements[0], 0);
+          for (std::size_t m = 0; m < n; ++m) {
+            if (m > first && m < last && plan.steps[m].object == object) continue;
+            if (m == last) draw.back = c.arrangements.size() - 1;
+            c.source.push_back(m);
+            c.merged.push_back(m == first || m == last);
+            Arrangement next = plan.arrangements[m + 1];
+            if (m >= first && m < last) {
+              next[o] = x;
+              for (std::size_t p = 0; p < next.size(); ++p)
+                if (p != o)
+                  draw.room = std::min(draw.room, (next[p].translation() - x.translation()).norm() -
+                                                      radius[o] - radius[p]);
+            }
+            c.push(plan, std::move(next), m + 1);
+          }
+          bool free = true;
+          for (std::size_t k = 0; k < c.arrangements.size() && free; ++k)
+            free = !c.changed[k] || collisionFree(c.arrangements[k]);
+          draw.room = std::min(draw.room, radius[o]);
+          if (free) drawn.push_back(std::move(draw));
+        }
+        std::stable_sort(drawn.begin(), drawn.end(), [](const Drawn& x, const Drawn& y) {
+          return x.room != y.room ? x.room > y.room : x.reach < y.reach;
+        });
+        int tries = 0;
+        for (Drawn& draw : drawn) {
+          if (tries == params_.aside_tries || stop()) break;
+          const Candidate& c = draw.change;
+          const Pose& x = c.arrangements[draw.back][o];
+          Stopwatch watch(report_.motion_time);
+          if (!motion_.sampleGraspConfs(plan.arrangements[first], object, x, aside_rng_) ||
+              !motion_.sampleGraspConfs(c.arrangements[draw.back], object,
+                                        plan.arrangements[last + 1][o], aside_rng_))
+            continue;
+          out.push_back(std::move(draw.change));
+          ++tries;
+        }
+      }
+    }
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.removed > y.removed; });
   return out;
 }
 
@@ -363,6 +477,7 @@ Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyRepo
   const double started = now();
   const std::size_t checks = sim_.stabilityChecks(), steps = sim_.stabilitySteps();
   rng_ = makeRng(seed, kSimplifyStream);
+  aside_rng_ = makeRng(seed, kAsideStream);
   motion_.reseed(seed);
   report_ = {};
   auto stop = [&] {
@@ -373,17 +488,23 @@ Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyRepo
   Plan cur = plan;
   for (bool changed = true; changed;) {
     changed = false;
-    for (const Candidate& c : changes(cur)) {
-      if (stop()) {
-        report_.stopped = true;
-        break;
-      }
-      ++report_.tried;
-      if (std::optional<Plan> next = realize(cur, c, stop)) {
-        cur = std::move(*next);
-        ++report_.kept;
-        changed = true;
-        break;
+    // The plan's own poses first; aside poses only when none of those changes is valid.
+    for (const bool aside : {false, true}) {
+      if (changed || report_.stopped) break;
+      for (const Candidate& c : aside ? asides(cur, stop) : changes(cur)) {
+        if (stop()) {
+          report_.stopped = true;
+          break;
+        }
+        ++report_.tried;
+        if (c.aside) ++report_.aside_tried;
+        if (std::optional<Plan> next = realize(cur, c, stop)) {
+          cur = std::move(*next);
+          ++report_.kept;
+          if (c.aside) ++report_.aside_kept;
+          changed = true;
+          break;
+        }
       }
     }
   }

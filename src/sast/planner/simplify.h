@@ -28,6 +28,14 @@ struct SimplifyParams {
   /// s (`sast plan --simplify-time`): after this long no further change is tried and the best
   /// plan so far (every kept change is valid) is returned; 0: no limit.
   double time_limit = 0;
+  /// Poses drawn for each run of three or more moves of one object when no other change is
+  /// valid: the change that puts the object in one new pose between the run's first and last
+  /// move (an aside pose; see PlanSimplifier). 0: no such change.
+  int aside_draws = 32;
+  /// Of the poses drawn for a run that are collision-free wherever the object stays there, the
+  /// first this many (the roomiest first, then the nearest the robot) whose two moves find
+  /// grasp configurations are tried (each a full change: Stable(), grasps, motions).
+  int aside_tries = 4;
   /// Motion planning of the replanned steps (as in the search).
   MotionParams motion;
 };
@@ -49,6 +57,9 @@ struct SimplifyReport {
   std::size_t memo_hits = 0;     ///< verdicts (collision, stability, no motion) from the memo
   std::size_t motion_plans = 0;  ///< TRANSIT/TRANSFER queries
   std::size_t reused_steps = 0;  ///< replanned steps whose own pick and place confs served
+  std::size_t aside_draws = 0;   ///< aside poses drawn (SimplifyParams::aside_draws)
+  int aside_tried = 0;           ///< of `tried`, changes to an aside pose
+  int aside_kept = 0;            ///< of `kept`, changes to an aside pose
   bool stopped = false;  ///< stopped by the time limit or the interrupt before nothing changed
 };
 
@@ -64,6 +75,15 @@ std::string simplifySummary(const SimplifyReport& report);
 ///   between (re-timing); when the object ends where it started, all of them go (an out-and-back
 ///   pair, or longer).
 /// Changes that remove more moves are tried first, then those changing fewer arrangements.
+/// When none of them is valid: for each run of three or more moves m_a..m_b of one object o,
+/// o goes in m_a to a new pose X and in m_b from X to its pose after m_b, the moves of o
+/// between them gone, the other objects' moves as they were (not in the paper: it only removes
+/// moves between the plan's own poses, and some plans need a third place to set o aside). X is
+/// drawn like SampleArrangement's poses (centre uniform over the workspace's x-y bounds, turned
+/// uniformly about the vertical) from one of o's resting poses between m_a and m_b (its height
+/// and the face it shows: a pose of the plan that rested, and from which o was picked); of the
+/// draws collision-free in every arrangement o stays at X, those whose two moves find grasp
+/// configurations are tried, the roomiest first, each checked as every other change.
 /// Each changed arrangement α' differs from one of the plan's (stable) α in one object o only:
 /// CollisionFree(α'), then Stable(α \ o) and Stable(α') with the simulator's incremental checks
 /// under their stated preconditions (as the search does), then Stable(α' \ p) for each step
@@ -87,6 +107,10 @@ class PlanSimplifier {
   struct Candidate;
   /// The changes to try on `plan`, in the order they are tried.
   static std::vector<Candidate> changes(const Plan& plan);
+  /// The changes to an aside pose on `plan`, in the order they are tried (SimplifyParams::
+  /// aside_draws poses per run, drawn from `aside_rng_`); fewer once `stop()` is true.
+  template <class Stop>
+  std::vector<Candidate> asides(const Plan& plan, const Stop& stop);
   /// `plan` changed to `c`, checked and with its motions planned, or nullopt if invalid (or if
   /// `stop()` became true on the way).
   template <class Stop>
@@ -111,6 +135,7 @@ class PlanSimplifier {
   Simulator sim_;
   MotionPlanner motion_;
   std::mt19937_64 rng_;
+  std::mt19937_64 aside_rng_;  ///< the aside poses' draws (a stream of their own)
   SimplifyReport report_;
   std::map<MemoKey, bool> collision_memo_, stable_memo_, without_memo_;
   /// Steps that found no grasp or motion: the poses before and after, the arm's configuration.
