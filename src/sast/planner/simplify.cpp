@@ -506,6 +506,8 @@ Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyRepo
           break;
         }
       }
+      // A change or the aside draws cut short by the stop leave the plan as it was.
+      if (!changed && stop()) report_.stopped = true;
     }
   }
   report_.time = now() - started;
