@@ -282,5 +282,15 @@ TEST(BenchSummary, PaperTablesWithMeanAndStandardError) {
       << md;
 }
 
+TEST(BenchSummary, NoSimplificationTableForUnsimplifiedRuns) {
+  BenchExperiment e = sampleExperiment();
+  e.parameters["simplify BOOLEAN"] = "0";  // `sast bench --no-simplify`
+  const std::string md = benchSummaryMarkdown(e);
+  EXPECT_EQ(md.find("| Simplify Time (s)"), std::string::npos) << md;
+  EXPECT_EQ(line(md, "## Table II: simplification, with motion checks", "Not run"),
+            "Not run: the plans were not simplified (`--no-simplify`).");
+  EXPECT_NE(md.find("| Success Rate"), std::string::npos) << md;  // Table I stays
+}
+
 }  // namespace
 }  // namespace sast

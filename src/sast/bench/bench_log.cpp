@@ -623,6 +623,11 @@ std::string benchSummaryMarkdown(const BenchExperiment& e) {
     if (variants[checks ? 1 : 0]) ran.push_back(checks);
   }
 
+  // A log of a run with --no-simplify has no simplification to tabulate (its simplified
+  // columns repeat the raw plans); logs without the property are of runs that simplified.
+  const auto simplify = e.parameters.find("simplify BOOLEAN");
+  const bool simplified = simplify == e.parameters.end() || simplify->second != "0";
+
   std::string md = "# sast bench: summary\n\n";
   md += fmt::format("- Machine: {}, {} logical cores (host {})\n", e.machine.cpu_model,
                     e.machine.cores, e.machine.host);
@@ -652,9 +657,13 @@ std::string benchSummaryMarkdown(const BenchExperiment& e) {
         "passes `sast validate` (physics replay included).\n\n";
     md += planning.text();
 
+    md += "\n## Table II: simplification, " + variantName(checks) + "\n\n";
+    if (!simplified) {
+      md += "Not run: the plans were not simplified (`--no-simplify`).\n";
+      continue;
+    }
     Table simplification(columns);
     for (const Metric& m : kSimplification) addRow(simplification, e, checks, m);
-    md += "\n## Table II: simplification, " + variantName(checks) + "\n\n";
     md +=
         "Over solved runs whose motions are feasible; improvement = share of the moves "
         "removed; valid: share of simplified plans passing `sast validate` (physics replay "
