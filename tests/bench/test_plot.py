@@ -36,3 +36,23 @@ def test_a_missing_log_or_directory_is_an_error(tmp_path):
     assert done.returncode != 0
     assert "--output" in done.stderr
     assert not list(tmp_path.glob("*.png"))
+
+
+def test_variants_of_one_planner_are_told_apart():
+    """Logs of two variants (here --uniform-orientations) name their planners alike: the boxes
+    are per configuration, labelled with the settings that differ."""
+    import importlib.machinery
+    import importlib.util
+    loader = importlib.machinery.SourceFileLoader("sast_plot", PLOT)
+    spec = importlib.util.spec_from_loader("sast_plot", loader)
+    plot = importlib.util.module_from_spec(spec)
+    loader.exec_module(plot)
+
+    def run(pid, name, uniform):
+        return {"plannerid": pid, "planner": name,
+                "settings": f"threads = 1\n;uniform_orientations = {uniform}\n;"}
+    groups = plot.by_configuration([run(1, "SAST reverse", 0), run(2, "SAST reverse", 1),
+                                    run(2, "SAST reverse", 1), run(3, "SAST rotate", 0)])
+    assert sorted(groups) == ["SAST reverse\nuniform_orientations = 0",
+                              "SAST reverse\nuniform_orientations = 1", "SAST rotate"]
+    assert len(groups["SAST reverse\nuniform_orientations = 1"]) == 2
