@@ -41,8 +41,11 @@ if(SAST_SANITIZE)
   # -O1 -g1 after the build type's -O2 -g: GCC's line tables without the rest of the debug
   # information, which is all a report's stack trace needs (function, file, line), and about
   # half the compile time of -O2 -g (docs/journal/2026-12-18-sanitize.md).
+  # -fsanitize-recover=alignment: UBSan honours suppressions only for checks it can recover
+  # from, and tests/sanitize/ubsan.supp suppresses two alignment reports; an alignment report it
+  # does not suppress still ends the program (halt_on_error, tests/sanitize/options.cpp).
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -O1 -g1)
+                      -fsanitize-recover=alignment -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
   # EIGEN_MALLOC_ALREADY_ALIGNED=1: Eigen chooses its allocator by __SANITIZE_ADDRESS__ (Eigen/
   # src/Core/util/Memory.h): under ASan it stores an offset before every aligned block

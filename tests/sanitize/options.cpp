@@ -4,7 +4,8 @@
 // starts, all run with the same checks and the suppressions of this directory (each with its
 // reason there). ASAN_OPTIONS, LSAN_OPTIONS and UBSAN_OPTIONS still override them.
 //   halt_on_error: the first report ends the program, so that the test fails (UBSan's checks
-//     are built with -fno-sanitize-recover=all too).
+//     are built with -fno-sanitize-recover=all too, but for alignment, which ubsan.supp needs
+//     recoverable: there it is this option that makes a report fatal).
 //   detect_leaks: LeakSanitizer at exit (ASan's default on x86-64 Linux, stated here).
 
 extern "C" {
