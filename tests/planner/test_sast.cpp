@@ -55,6 +55,23 @@ TEST(Sast, ReversesAStackOfThree) {
   expectSolved(problem, testParams(2, 300), 6);  // the fewest moves that reverse three cubes
 }
 
+// transform-seed4's first two cubes of the pyramid's bottom row: c0 stays, c1 comes from
+// beside the table's tiles to its place 3 mm from c0, with tile4 2.9 cm beyond both (2.3 cm
+// high). The only grasp there is top-down, the fingers across x, their pads 3 mm above the tile;
+// the capsules of the pads reach into it, so before the exact shapes confirmed the hand's
+// collisions (motion/collision_scene.cpp) neither the pick of c1 nor its place existed and
+// transform-seed4 and -seed11 timed out.
+TEST(Sast, PlacesAPyramidCubeBesideATile) {
+  Problem::Data d = generate("transform", 4).data();
+  d.objects.resize(2);
+  Pose parked = Pose::Identity();
+  parked.translation() = Eigen::Vector3d(0.5, 0.33, 0.025);  // outside the tiles' area
+  d.start = {d.goal[0], parked};
+  d.goal.resize(2);
+  const Problem problem(std::move(d));
+  expectSolved(problem, testParams(1, 120), 1);
+}
+
 // A 3 cm plank lying across two cubes, onto the table with the cubes on it: the plank is held
 // by the fingertips above its supports (robot/grasps.cpp), each cube placed on a 3 cm plank.
 TEST(Sast, LaysAPlankOnTheTableWithTheCubesOnIt) {

@@ -370,6 +370,7 @@ struct CapsuleScene::Impl {
   // The first colliding pair at the pose in `caps` (held object placed), as names, or false.
   bool collides(std::string* why) {
     bound();
+    hand_hit = false;
     const auto& bodies = model.bodies();
     const std::size_t no = obstacles.size();
     const auto say = [&](const std::string& a, const std::string& b) {
@@ -382,14 +383,19 @@ struct CapsuleScene::Impl {
     for (std::size_t o = 0; o < no; ++o)
       for (const Group& g : groups)
         if (!g.mounted[o])
-          if (const int c = groupHits(g, obstacles[o]); c >= 0) return say(body(c), names[o]);
+          if (const int c = groupHits(g, obstacles[o]); c >= 0) {
+            hand_hit = g.clears;
+            return say(body(c), names[o]);
+          }
     // Holding an object, the hand keeps the clearance from the others (setClearance).
     const double hand_clearance = held >= 0 ? clearance : 0.0;
     for (std::size_t o = 0; o < objects.size(); ++o)
       if (static_cast<int>(o) != held)
         for (const Group& g : groups)
-          if (const int c = groupHits(g, objects[o], g.clears ? hand_clearance : 0.0); c >= 0)
+          if (const int c = groupHits(g, objects[o], g.clears ? hand_clearance : 0.0); c >= 0) {
+            hand_hit = g.clears;
             return say(body(c), names[no + o]);
+          }
     for (const SelfPair& pair : self) {
       const Sphere& sb = groups[pair.b].sphere;
       if (!groups[pair.a].sphere.meets(sb.c, sb.r)) continue;
@@ -428,6 +434,7 @@ struct CapsuleScene::Impl {
   bool allowance = true;
   double clearance = 0;  // m: of the held object and the hand from the other objects
   Solid current_held;
+  bool hand_hit = false;  // the last collision found: a hand body vs an obstacle or object
 };
 
 CapsuleScene::CapsuleScene(const Problem& problem, const Robot& robot, double held_tolerance)
@@ -469,5 +476,7 @@ bool CapsuleScene::valid(const JointVector& q, std::string* why) {
   }
   return !s.collides(why);
 }
+
+bool CapsuleScene::handHit() const { return impl_->hand_hit; }
 
 }  // namespace sast

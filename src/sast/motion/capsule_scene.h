@@ -50,6 +50,10 @@ class CapsuleScene {
   /// Whether q is collision-free; on a collision, `why` (if given) names the first colliding
   /// pair ("panda_link4 vs c2").
   bool valid(const JointVector& q, std::string* why = nullptr);
+  /// Whether the collision the last valid() found (if any) was between a body of the hand
+  /// (Robot::handBodies()) and an obstacle or an object: the pairs where the capsules exceed the
+  /// hand's boxes most (CollisionScene confirms these with the exact shapes).
+  bool handHit() const;
 
  private:
   struct Impl;

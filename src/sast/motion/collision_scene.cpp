@@ -333,9 +333,10 @@ CollisionScene::CollisionScene(const Problem& problem, Robot& robot, double held
   // touch (the six-joint test arm missed a forearm vs wrist collision; docs/motion.md).
   if (!problem.robot().urdf.empty()) model = CollisionModel::Exact;
   model_ = model;
-  if (model == CollisionModel::Exact)
-    impl_ = std::make_unique<Impl>(problem, robot, held_tolerance);
-  else
+  // The capsule model's collisions of the hand with an obstacle or object are confirmed with
+  // the exact shapes, so the exact scene is built for it too.
+  impl_ = std::make_unique<Impl>(problem, robot, held_tolerance);
+  if (model == CollisionModel::Capsules)
     capsules_ = std::make_unique<CapsuleScene>(problem, robot, held_tolerance);
   objects_ = problem.objects().size();
 }
@@ -343,7 +344,7 @@ CollisionScene::CollisionScene(const Problem& problem, Robot& robot, double held
 CollisionScene::~CollisionScene() = default;
 
 void CollisionScene::setArrangement(const Arrangement& a) {
-  if (capsules_) return capsules_->setArrangement(a);
+  if (capsules_) capsules_->setArrangement(a);
   if (a.size() != objects_)
     throw InputError("arrangement: has " + std::to_string(a.size()) + " poses for " +
                      std::to_string(objects_) + " objects");
@@ -354,7 +355,7 @@ void CollisionScene::setHeld(int o, const Pose& grasp) {
   if (o < -1 || o >= static_cast<int>(objects_))
     throw InputError("held object: index " + std::to_string(o) + " out of range");
   held_ = o;
-  if (capsules_) return capsules_->setHeld(o, grasp);
+  if (capsules_) capsules_->setHeld(o, grasp);
   impl_->held = o;
   // The fingers: open (at the maximum) with an empty hand, closed to the object's width while
   // holding it.
@@ -364,12 +365,12 @@ void CollisionScene::setHeld(int o, const Pose& grasp) {
 }
 
 void CollisionScene::setHeldAllowance(bool on) {
-  if (capsules_) return capsules_->setHeldAllowance(on);
+  if (capsules_) capsules_->setHeldAllowance(on);
   impl_->allowance = on;
 }
 
 void CollisionScene::setClearance(double clearance) {
-  if (capsules_) return capsules_->setClearance(clearance);
+  if (capsules_) capsules_->setClearance(clearance);
   impl_->clearance = clearance;
 }
 
@@ -377,7 +378,14 @@ int CollisionScene::held() const { return held_; }
 
 bool CollisionScene::valid(const JointVector& q, std::string* why) {
   ++checks_;
-  if (capsules_) return capsules_->valid(q, why);
+  // A collision of the hand's capsules with an obstacle or object may be one of their
+  // millimetres beyond the hand's boxes (a finger pad's capsule reaches 12 mm past its tip end:
+  // next to a tile, no top-down grasp of a cube was free; docs/motion.md): the exact shapes
+  // decide those. Every other verdict of the capsules stands (they are conservative).
+  if (capsules_) {
+    if (capsules_->valid(q, why)) return true;
+    if (!capsules_->handHit()) return false;
+  }
   impl_->robot.setPositions(q);
   if (impl_->held >= 0) {
     // The allowance lifts the held copy along world +z: into the support below it may sink

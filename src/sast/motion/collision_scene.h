@@ -21,10 +21,12 @@ enum class CollisionModel {
 
 /// The robot in the world, for motion planning (docs/motion.md). With CollisionModel::Capsules
 /// (the default; the built-in Panda only, URDF arms get Exact) every query goes to a CapsuleScene
-/// (its class comment says which pairs it checks); with CollisionModel::Exact, to one DART
-/// collision group (FCL primitive shapes) holding the robot's links, the obstacles, the objects
-/// and, per object, a copy that can be attached rigidly to the TCP body. Object poses and the held
-/// object are set per query; a state check only moves the arm. One instance per thread.
+/// (its class comment says which pairs it checks), and a collision it finds between the hand and
+/// an obstacle or object (CapsuleScene::handHit()) to the exact shapes, which decide it (the
+/// capsules of the finger boxes reach up to 12 mm beyond them); with CollisionModel::Exact, to one
+/// DART collision group (FCL primitive shapes) holding the robot's links, the obstacles, the
+/// objects and, per object, a copy that can be attached rigidly to the TCP body. Object poses and
+/// the held object are set per query; a state check only moves the arm. One instance per thread.
 ///
 /// Pairs checked: robot links with each other except within a rigid part (links joined by joints
 /// that are not planned, such as the hand and its fingers), between adjacent parts and between
