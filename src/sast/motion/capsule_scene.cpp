@@ -392,10 +392,8 @@ struct CapsuleScene::Impl {
     for (std::size_t o = 0; o < objects.size(); ++o)
       if (static_cast<int>(o) != held)
         for (const Group& g : groups)
-          if (const int c = groupHits(g, objects[o], g.clears ? hand_clearance : 0.0); c >= 0) {
-            hand_hit = g.clears;
+          if (const int c = groupHits(g, objects[o], g.clears ? hand_clearance : 0.0); c >= 0)
             return say(body(c), names[no + o]);
-          }
     for (const SelfPair& pair : self) {
       const Sphere& sb = groups[pair.b].sphere;
       if (!groups[pair.a].sphere.meets(sb.c, sb.r)) continue;
@@ -434,7 +432,7 @@ struct CapsuleScene::Impl {
   bool allowance = true;
   double clearance = 0;  // m: of the held object and the hand from the other objects
   Solid current_held;
-  bool hand_hit = false;  // the last collision found: a hand body vs an obstacle or object
+  bool hand_hit = false;  // the last collision found: a hand body vs an obstacle
 };
 
 CapsuleScene::CapsuleScene(const Problem& problem, const Robot& robot, double held_tolerance)

@@ -51,8 +51,8 @@ class CapsuleScene {
   /// pair ("panda_link4 vs c2").
   bool valid(const JointVector& q, std::string* why = nullptr);
   /// Whether the collision the last valid() found (if any) was between a body of the hand
-  /// (Robot::handBodies()) and an obstacle or an object: the pairs where the capsules exceed the
-  /// hand's boxes most (CollisionScene confirms these with the exact shapes).
+  /// (Robot::handBodies()) and an obstacle: where the finger boxes' capsules, reaching beyond
+  /// their tips, may hit a low obstacle beside a grasp (CollisionScene confirms these exactly).
   bool handHit() const;
 
  private:

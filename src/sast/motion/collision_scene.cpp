@@ -186,6 +186,9 @@ struct CollisionScene::Impl {
       for (int b = 0; b < stride; ++b)
         candidate[a * stride + b] = b < parts ? a < b && self_checked[a][b] : near_base[a];
     calibrating = true;
+    // The samples move the arm; the skeleton is left as it was found (the capsule model's scene
+    // builds this one too, and its users may read the skeleton's poses).
+    const Eigen::VectorXd found = robot.skeleton()->getPositions();
     std::mt19937_64 rng(1);
     for (int k = 0; k < kCalibrationSamples; ++k) {
       const JointVector q = randomConfiguration(robot, rng);
@@ -207,6 +210,7 @@ struct CollisionScene::Impl {
       }
     }
     calibrating = false;
+    robot.skeleton()->setPositions(found);
     mount.assign(parts, std::vector<bool>(obstacles, false));
     for (int a = 0; a < parts; ++a)
       for (int b = 0; b < stride; ++b) {
@@ -333,7 +337,7 @@ CollisionScene::CollisionScene(const Problem& problem, Robot& robot, double held
   // touch (the six-joint test arm missed a forearm vs wrist collision; docs/motion.md).
   if (!problem.robot().urdf.empty()) model = CollisionModel::Exact;
   model_ = model;
-  // The capsule model's collisions of the hand with an obstacle or object are confirmed with
+  // The capsule model's collisions of the hand with an obstacle are confirmed with
   // the exact shapes, so the exact scene is built for it too.
   impl_ = std::make_unique<Impl>(problem, robot, held_tolerance);
   if (model == CollisionModel::Capsules)
@@ -378,7 +382,7 @@ int CollisionScene::held() const { return held_; }
 
 bool CollisionScene::valid(const JointVector& q, std::string* why) {
   ++checks_;
-  // A collision of the hand's capsules with an obstacle or object may be one of their
+  // A collision of the hand's capsules with an obstacle may be one of their
   // millimetres beyond the hand's boxes (a finger pad's capsule reaches 12 mm past its tip end:
   // next to a tile, no top-down grasp of a cube was free; docs/motion.md): the exact shapes
   // decide those. Every other verdict of the capsules stands (they are conservative).

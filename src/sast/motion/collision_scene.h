@@ -22,7 +22,7 @@ enum class CollisionModel {
 /// The robot in the world, for motion planning (docs/motion.md). With CollisionModel::Capsules
 /// (the default; the built-in Panda only, URDF arms get Exact) every query goes to a CapsuleScene
 /// (its class comment says which pairs it checks), and a collision it finds between the hand and
-/// an obstacle or object (CapsuleScene::handHit()) to the exact shapes, which decide it (the
+/// an obstacle (CapsuleScene::handHit()) to the exact shapes, which decide it (the
 /// capsules of the finger boxes reach up to 12 mm beyond them); with CollisionModel::Exact, to one
 /// DART collision group (FCL primitive shapes) holding the robot's links, the obstacles, the
 /// objects and, per object, a copy that can be attached rigidly to the TCP body. Object poses and
