@@ -295,9 +295,9 @@ void bindPlanner(py::module_& m) {
       .field("held_tolerance", &MotionParams::held_tolerance,
              "m: how deep the held object may sink vertically into its support")
       .field("transfer_clearance", &MotionParams::transfer_clearance,
-             "m: distance the held object and the hand keep from the other objects in "
-             "TRANSFER's free part (states checked that far apart at most); 0: none, else "
-             "in [1e-4, 0.1]")
+             "m: distance the hand and the held object keep from the other objects in the "
+             "free parts of TRANSFER and TRANSIT (states checked that far apart at most); 0: "
+             "none, else in [1e-4, 0.1]")
       .field("approach_distance", &MotionParams::approach_distance,
              "m: TRANSIT's straight approach and retreat; 0: none")
       .field("lift_distance", &MotionParams::lift_distance,

@@ -2,7 +2,8 @@
 // TRANSFER's free part keeps the held object at MotionParams::transfer_clearance from the other
 // objects (real Panda, DART, OMPL, fixed seeds), and the plan it makes passes the validator's
 // physics replay: the case of reverse-seed4, a cube taken off a stack and carried down past the
-// stack's top edge.
+// stack's top edge. TRANSIT's free part keeps the open hand at that distance too: the case of
+// swap_panda_like seed 3, the URDF arm's finger leaving a stack past its top edge.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,11 +11,15 @@
 #include <dart/collision/DistanceOption.hpp>
 #include <dart/collision/DistanceResult.hpp>
 #include <dart/collision/fcl/FCLCollisionDetector.hpp>
+#include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/BoxShape.hpp>
+#include <dart/dynamics/ShapeNode.hpp>
 #include <dart/dynamics/SimpleFrame.hpp>
+#include <dart/dynamics/Skeleton.hpp>
 
 #include "sast/core/error.h"
 #include "sast/core/plan.h"
+#include "sast/io/problem_io.h"
 #include "sast/validate/validator.h"
 #include "scenes.h"
 
@@ -130,6 +135,111 @@ TEST(TransferClearance, CarriedCubeKeepsItsDistanceFromTheStackItLeaves) {
   const Transfer grazing = planMove(p, params, 1);
   EXPECT_LT(grazing.at_waypoints, clearance);
   EXPECT_LT(grazing.between, clearance / 2);
+}
+
+// The least distance (FCL, shape by shape) between the open hand of a copy of `robot`
+// (Robot::handBodies()) and a cube at rest.
+class HandDistance {
+ public:
+  HandDistance(const Robot& robot, const Pose& cube) : robot_(robot) {
+    cube_->setShape(std::make_shared<dart::dynamics::BoxShape>(Eigen::Vector3d::Constant(kCube)));
+    cube_->setRelativeTransform(cube);
+    for (const std::string& name : robot_.handBodies())
+      for (const auto* node : robot_.skeleton()
+                                  ->getBodyNode(name)
+                                  ->getShapeNodesWith<dart::dynamics::CollisionAspect>())
+        hand_.push_back(detector_->createCollisionGroup(node));
+  }
+  double operator()(const JointVector& q) {
+    robot_.setPositions(q);
+    double least = 1e9;
+    for (const auto& group : hand_)
+      least = std::min(least, group->distance(cube_group_.get(), dart::collision::DistanceOption(
+                                                                     false, -1.0, nullptr)));
+    return least;
+  }
+
+ private:
+  Robot robot_;  // its fingers open: Robot's default
+  dart::collision::CollisionDetectorPtr detector_ = dart::collision::FCLCollisionDetector::create();
+  std::shared_ptr<dart::dynamics::SimpleFrame> cube_ =
+      std::make_shared<dart::dynamics::SimpleFrame>(dart::dynamics::Frame::World(), "cube");
+  std::unique_ptr<dart::collision::CollisionGroup> cube_group_ =
+      detector_->createCollisionGroup(cube_.get());
+  std::vector<std::unique_ptr<dart::collision::CollisionGroup>> hand_;
+};
+
+// swap_panda_like, planner seed 3 (closed-form IK), its last step: b1 has just been put on b0
+// with a top grasp; TRANSIT retreats from it and goes to a1, lying turned on the table, to put
+// it on a0. The Panda-like URDF arm is checked with its exact meshes, with no margin: the
+// straight joint-space segment from the top of the retreat to the top of the approach took the
+// left finger 0.2 mm into b1's top edge between two states checked 0.01 rad apart, and the
+// validator's replay pushed b1 10.02 mm. Its free part now keeps the hand at the clearance.
+TEST(TransitClearance, OpenHandKeepsItsDistanceFromTheStackItLeaves) {
+  Problem::Data d = loadProblem(std::string(SAST_TEST_DATA) + "/swap_panda_like.yaml").data();
+  const auto at = [](double x, double y, double z, double qz = 0, double qw = 1) {
+    return Pose(Eigen::Translation3d(x, y, z) * Eigen::Quaterniond(qw, 0, 0, qz).normalized());
+  };
+  // a0, a1, b0, b1 before the step; the step puts a1 on a0.
+  d.start = {at(0.5, 0.15, 0.025),
+             at(0.37545222259047745, -0.10239452757388162, 0.024986012441150385, 0.9044294399072921,
+                -0.4266232392040803),
+             at(0.5, -0.15, 0.025), at(0.5, -0.15, 0.075)};
+  d.goal = d.start;
+  d.goal[1] = at(0.5, 0.15, 0.075);
+  // The arm where it put b1; the pick and the place of a1 (closed-form IK solutions).
+  d.robot.start = {-1.1218851910703096, 0.5033066836838573, 0.7813938931948217, -2.281957319091327,
+                   -0.6572723951836429, 2.5520406770896895, -0.6215067532879566};
+  const Problem p(d);
+  JointVector pick(7), place(7);
+  pick << -1.1772248673945982, 0.401305136786899, 0.7091380031655274, -2.6477441342488945,
+      -0.9672988956382033, 2.827518929809134, 0.33885170811325294;
+  place << -0.836776746477788, 0.7587468339335838, 1.0918722629360054, -2.2391533016890346,
+      -1.0223261580604344, 2.3441651660314453, -1.3910821310548325;
+  const Pose grasp(Eigen::Translation3d(0, 0, 0.0133) * Eigen::Quaterniond(0, 0, 1, 0));
+
+  // The hand's least distance from b1 along the free part of a1's TRANSIT (after the retreat,
+  // before the approach), every 0.5 mrad.
+  const auto between = [&](const MotionParams& params, Plan* plan) {
+    MotionPlanner planner(p, params, 3);
+    MotionFailure why;
+    const auto transit = planner.transit(p.start(), test::startOf(p), pick, &why);
+    EXPECT_TRUE(transit) << why.reason;
+    if (!transit) return 0.0;
+    if (plan) {
+      const auto transfer = planner.transfer(p.start(), 1, grasp, pick, place, &why);
+      EXPECT_TRUE(transfer) << why.reason;
+      if (!transfer) return 0.0;
+      plan->problem = p.name();
+      plan->solved = true;
+      plan->joint_names = planner.robot().jointNames();
+      plan->arrangements = {p.start(), p.goal()};
+      plan->steps = {{1, grasp, *transit, *transfer}};
+      plan->stats.length = plan->stats.raw_length = 1;
+    }
+    const auto segment =
+        static_cast<std::size_t>(std::lround(params.approach_distance / params.straight_step));
+    const JointPath& path = *transit;
+    EXPECT_GT(path.size(), 2 * segment + 1);
+    HandDistance distance(planner.robot(), p.start()[3]);
+    double least = 1e9;
+    for (std::size_t k = segment + 1; k + segment < path.size(); ++k) {
+      const JointVector step = path[k] - path[k - 1];
+      const int n = static_cast<int>(std::ceil(step.cwiseAbs().maxCoeff() / 5e-4));
+      for (int i = 0; i <= n; ++i) least = std::min(least, distance(path[k - 1] + step * i / n));
+    }
+    return least;
+  };
+  const MotionParams params = test::generous();
+  Plan plan;
+  EXPECT_GE(between(params, &plan), params.transfer_clearance / 2);
+  const ValidationResult v = validatePlan(p, plan);
+  EXPECT_TRUE(v.valid) << v.message;
+  // Without the clearance the same TRANSIT grazes b1 (the plan's failure): the case tests
+  // something.
+  MotionParams none = params;
+  none.transfer_clearance = 0;
+  EXPECT_LT(between(none, nullptr), params.transfer_clearance / 2);
 }
 
 TEST(TransferClearance, ClearanceOutsideItsRangeIsAnInputError) {

@@ -387,12 +387,11 @@ struct CapsuleScene::Impl {
             hand_hit = g.clears;
             return say(body(c), names[o]);
           }
-    // Holding an object, the hand keeps the clearance from the others (setClearance).
-    const double hand_clearance = held >= 0 ? clearance : 0.0;
+    // The hand keeps the clearance from the objects it does not hold (setClearance).
     for (std::size_t o = 0; o < objects.size(); ++o)
       if (static_cast<int>(o) != held)
         for (const Group& g : groups)
-          if (const int c = groupHits(g, objects[o], g.clears ? hand_clearance : 0.0); c >= 0)
+          if (const int c = groupHits(g, objects[o], g.clears ? clearance : 0.0); c >= 0)
             return say(body(c), names[no + o]);
     for (const SelfPair& pair : self) {
       const Sphere& sb = groups[pair.b].sphere;
@@ -430,7 +429,7 @@ struct CapsuleScene::Impl {
   int held = -1;
   Pose held_in_tcp_body = Pose::Identity();
   bool allowance = true;
-  double clearance = 0;  // m: of the held object and the hand from the other objects
+  double clearance = 0;  // m: of the hand and the held object from the other objects
   Solid current_held;
   bool hand_hit = false;  // the last collision found: a hand body vs an obstacle
 };

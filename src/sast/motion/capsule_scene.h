@@ -42,7 +42,7 @@ class CapsuleScene {
   void setHeld(int o, const Pose& grasp = Pose::Identity());
   /// Whether the held object is raised by held_tolerance (default) or checked where it is.
   void setHeldAllowance(bool on);
-  /// m, default 0: while an object is held, it and the hand (Robot::handBodies()) must stay at
+  /// m, default 0: the hand (Robot::handBodies()) and the held object, if any, must stay at
   /// least this far from every other object (not from the obstacles); the held box grows by it
   /// along its axes, the hand's capsules by it in radius (conservative, as the rest).
   void setClearance(double clearance);

@@ -326,7 +326,7 @@ struct CollisionScene::Impl {
   int held = -1;
   bool allowance = true;  // the held object's copy is checked raised by `raise`, else in place
   double raise = 0;       // m, world +z: the held object's resting-contact allowance
-  double clearance = 0;   // m: of the held object and the hand from the other objects
+  double clearance = 0;   // m: of the hand and the held object from the other objects
   Pose held_offset = Pose::Identity();  // the held copy in the TCP body's frame
 };
 
@@ -411,16 +411,17 @@ bool CollisionScene::valid(const JointVector& q, std::string* why) {
     return false;
   }
   const int held = impl_->held;
-  if (held < 0 || impl_->clearance <= 0) return true;
-  // Collision-free: the held object and the hand at least the clearance from the other objects.
-  const auto& h = impl_->held_singles[static_cast<std::size_t>(held)];
+  if (impl_->clearance <= 0) return true;
+  // Collision-free: the hand and the held object at least the clearance from the other objects.
   for (std::size_t o = 0; o < impl_->object_singles.size(); ++o) {
     if (static_cast<int>(o) == held) continue;
     const auto& object = impl_->object_singles[o];
     const auto near = [&](const Impl::Single& a) {
       return impl_->distance(a, object, impl_->clearance) < impl_->clearance;
     };
-    const Impl::Single* culprit = near(h) ? &h : nullptr;
+    const Impl::Single* culprit = nullptr;
+    if (held >= 0 && near(impl_->held_singles[static_cast<std::size_t>(held)]))
+      culprit = &impl_->held_singles[static_cast<std::size_t>(held)];
     for (std::size_t k = 0; !culprit && k < impl_->hand_singles.size(); ++k)
       if (near(impl_->hand_singles[k])) culprit = &impl_->hand_singles[k];
     if (!culprit) continue;

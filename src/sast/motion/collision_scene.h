@@ -56,10 +56,11 @@ class CollisionScene {
   /// Whether the held object gets its resting-contact allowance (raised by held_tolerance, the
   /// default) or is checked where it is (TRANSFER's free part, clear of every support).
   void setHeldAllowance(bool on);
-  /// m, default 0: while an object is held, it and the hand (Robot::handBodies()) must
-  /// stay at least this far from every other object (not from the obstacles): TRANSFER's free
-  /// part (docs/motion.md). The capsule model grows the held box and the hand's capsules by it;
-  /// the exact model measures the pairs' distances (FCL) after a collision-free check.
+  /// m, default 0: the hand (Robot::handBodies()) and the held object, if any, must stay at
+  /// least this far from every other object (not from the obstacles): the free parts of
+  /// TRANSIT and TRANSFER (docs/motion.md). The capsule model grows the held box and the hand's
+  /// capsules by it; the exact model measures the pairs' distances (FCL) after a collision-free
+  /// check.
   void setClearance(double clearance);
   /// The held object, or -1.
   int held() const;

@@ -262,10 +262,12 @@ struct MotionPlanner::Impl {
                     problem.objects()[static_cast<std::size_t>(o)].shape.halfExtents().norm();
   }
 
-  // TRANSFER's free part (`on`) or its lift and descent: the held object where it is, it and the
-  // hand at least transfer_clearance from the other objects, and the states checked along a
-  // motion close enough that none of their points moves more than transfer_clearance from one to
-  // the next (docs/motion.md); else the held object's resting-contact allowance, no clearance.
+  // The free part (`on`) of a TRANSFER (between its lift and descent) or of a TRANSIT (between
+  // its retreat and approach), or their straight segments: the hand and the held object, if any,
+  // at least transfer_clearance from the other objects, the held object where it is, and the
+  // states checked along a motion close enough that none of their points moves more than
+  // transfer_clearance from one to the next (docs/motion.md); else the held object's
+  // resting-contact allowance, no clearance.
   void setFreePart(bool on) {
     const double clearance = on ? params.transfer_clearance : 0.0;
     scene.setHeldAllowance(!on);
@@ -276,8 +278,8 @@ struct MotionPlanner::Impl {
   }
 
   // Number of equal steps a motion from a to b is checked in: no joint moves more than
-  // `resolution` in one, and in TRANSFER's free part no point of the held object or the hand
-  // moves more than transfer_clearance (the bound of CapsuleModel::pointSpeeds).
+  // `resolution` in one, and in a free part no point of the hand or the held object moves more
+  // than transfer_clearance (the bound of CapsuleModel::pointSpeeds).
   int checkSteps(const JointVector& a, const JointVector& b) const {
     int n = stepsBetween(a, b, params.resolution);
     if (point_speeds.empty()) return n;
@@ -409,10 +411,22 @@ struct MotionPlanner::Impl {
   }
 
   // TRANSIT's straight retreat from grasp configuration q or, reversed (`approach`), its
-  // approach to q: back along the TCP's approach axis (its -z), in the scene as set.
+  // approach to q: back along the TCP's approach axis (its -z), in the scene as set; then the
+  // hand at the clearance at its far end (TRANSIT's free part starts and ends there).
   std::optional<JointPath> retreatSegment(const JointVector& q, bool approach, MotionFailure* why) {
-    return straight(q, -params.approach_distance * tcpPose(q).linear().col(2),
-                    approach ? "approach" : "retreat", why);
+    std::optional<JointPath> path =
+        straight(q, -params.approach_distance * tcpPose(q).linear().col(2),
+                 approach ? "approach" : "retreat", why);
+    if (!path) return std::nullopt;
+    std::string pair;
+    setFreePart(true);
+    const bool clear = scene.valid(path->back(), &pair);
+    setFreePart(false);
+    if (!clear)
+      return fail(why, MotionStatus::StraightInfeasible,
+                  std::string(approach ? "before the approach" : "after the retreat") +
+                      " the hand is within the transfer clearance: " + pair);
+    return path;
   }
 
   // The straight segments a plan executes at grasp configuration q of object o held with
@@ -485,18 +499,31 @@ struct MotionPlanner::Impl {
       return fail(why, MotionStatus::GoalInCollision, "goal configuration collides: " + pair);
 
     std::optional<JointPath> head = JointPath{from}, tail = JointPath{to};
-    const bool clear = lift && params.lift_distance > 0;
-    if (clear) {
+    const bool clear = lift ? params.lift_distance > 0 : params.approach_distance > 0;
+    if (clear && lift) {
       head = liftSegment(from, true, why);
       if (head) tail = liftSegment(to, false, why);
-    } else if (!lift && params.approach_distance > 0) {
+    } else if (clear) {
       if (atGrasp(a, from)) head = retreatSegment(from, false, why);
       if (head && atGrasp(a, to)) tail = retreatSegment(to, true, why);
     }
     if (!head || !tail) return std::nullopt;
-    // TRANSFER's free part, after a lift, is planned with the held object at full size and at a
-    // clearance from the other objects: it is clear of its supports there.
-    if (clear) setFreePart(true);
+    // The free part, after a lift or a retreat, is planned with the held object at full size and
+    // the hand and the held object at a clearance from the other objects: TRANSFER's is clear of
+    // its supports there, TRANSIT's of the object it leaves or approaches. An end without a
+    // straight segment (q_start) is in the free part too.
+    if (clear) {
+      setFreePart(true);
+      for (const JointVector* q : {&head->back(), &tail->back()})
+        if (!scene.valid(*q, &pair)) {
+          setFreePart(false);
+          return fail(
+              why,
+              q == &head->back() ? MotionStatus::StartInCollision : MotionStatus::GoalInCollision,
+              std::string(q == &head->back() ? "start" : "goal") +
+                  " of the free part within the transfer clearance: " + pair);
+        }
+    }
     std::optional<JointPath> middle =
         plan(head->back(), tail->back(), lift ? params.transfer_timeout : params.transit_timeout,
              why, stop);

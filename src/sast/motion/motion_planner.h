@@ -37,11 +37,13 @@ struct MotionParams {
   /// m: how deep the held object may sink vertically into the body below it (resting contact
   /// with its support) along TRANSFER's lift and descent; its sides get no allowance.
   double held_tolerance = 0.002;
-  /// m: in TRANSFER's free part (between the lift and the descent) the held object and the hand
-  /// stay at least this far from every other object at every checked state, and the states are
-  /// checked close enough that no point of them moves more than this from one to the next, so
-  /// that at least half of it is kept everywhere (docs/motion.md); 0: neither (they may graze).
-  /// Needs lift_distance > 0 (without a lift the whole TRANSFER touches its supports).
+  /// m: in the free parts of TRANSFER (between the lift and the descent) and of TRANSIT (between
+  /// the retreat and the approach) the hand and the held object stay at least this far from
+  /// every other object at every checked state, and the states are checked close enough that no
+  /// point of them moves more than this from one to the next, so that at least half of it is
+  /// kept everywhere (docs/motion.md); 0: neither (they may graze). TRANSFER's needs
+  /// lift_distance > 0 (without a lift the whole TRANSFER touches its supports), TRANSIT's
+  /// approach_distance > 0 (without an approach the fingers reach the object in the free part).
   double transfer_clearance = 0.004;
   /// transfer_clearance's valid values besides 0 (m; below, the checks would not end).
   static constexpr ValueRange kTransferClearance{1e-4, 0.1};
