@@ -390,12 +390,10 @@ struct MotionPlanner::Impl {
     return path;
   }
 
-  // TRANSFER's straight lift from q (`lift`) or, reversed, its descent onto q, holding the
-  // object as the scene is set; then the held object at full size at the top (TRANSFER's free
-  // part starts and ends there).
-  std::optional<JointPath> liftSegment(const JointVector& q, bool lift, MotionFailure* why) {
-    std::optional<JointPath> path = straight(q, Eigen::Vector3d::UnitZ() * params.lift_distance,
-                                             lift ? "lift" : "descent", why);
+  // A straight segment (or its failure) whose far end, where a free part starts or ends, must
+  // also keep the clearance (`where`: "after the lift").
+  std::optional<JointPath> clearAtEnd(std::optional<JointPath> path, const std::string& where,
+                                      MotionFailure* why) {
     if (!path) return std::nullopt;
     std::string pair;
     setFreePart(true);
@@ -403,30 +401,27 @@ struct MotionPlanner::Impl {
     setFreePart(false);
     if (!clear)
       return fail(why, MotionStatus::StraightInfeasible,
-                  std::string(lift ? "after the lift" : "before the descent") +
-                      " the held object or the hand collides or is within the transfer "
-                      "clearance: " +
-                      pair);
+                  where + " the hand or the held object collides or is within the transfer " +
+                      "clearance: " + pair);
     return path;
+  }
+
+  // TRANSFER's straight lift from q (`lift`) or, reversed, its descent onto q, holding the
+  // object as the scene is set; then the held object at full size at the top (TRANSFER's free
+  // part starts and ends there).
+  std::optional<JointPath> liftSegment(const JointVector& q, bool lift, MotionFailure* why) {
+    return clearAtEnd(straight(q, Eigen::Vector3d::UnitZ() * params.lift_distance,
+                               lift ? "lift" : "descent", why),
+                      lift ? "after the lift" : "before the descent", why);
   }
 
   // TRANSIT's straight retreat from grasp configuration q or, reversed (`approach`), its
   // approach to q: back along the TCP's approach axis (its -z), in the scene as set; then the
   // hand at the clearance at its far end (TRANSIT's free part starts and ends there).
   std::optional<JointPath> retreatSegment(const JointVector& q, bool approach, MotionFailure* why) {
-    std::optional<JointPath> path =
-        straight(q, -params.approach_distance * tcpPose(q).linear().col(2),
-                 approach ? "approach" : "retreat", why);
-    if (!path) return std::nullopt;
-    std::string pair;
-    setFreePart(true);
-    const bool clear = scene.valid(path->back(), &pair);
-    setFreePart(false);
-    if (!clear)
-      return fail(why, MotionStatus::StraightInfeasible,
-                  std::string(approach ? "before the approach" : "after the retreat") +
-                      " the hand is within the transfer clearance: " + pair);
-    return path;
+    return clearAtEnd(straight(q, -params.approach_distance * tcpPose(q).linear().col(2),
+                               approach ? "approach" : "retreat", why),
+                      approach ? "before the approach" : "after the retreat", why);
   }
 
   // The straight segments a plan executes at grasp configuration q of object o held with
