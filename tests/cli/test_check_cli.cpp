@@ -214,7 +214,9 @@ TEST_F(CheckCli, LongFileNamesAreShortened) {
 // Out of memory while loading names the file (it was "error: std::bad_alloc"). The address space
 // limit does not combine with AddressSanitizer's shadow memory: skipped in the sanitizer build.
 TEST_F(CheckCli, OutOfMemoryNamesTheFile) {
-  if (std::getenv("ASAN_OPTIONS")) GTEST_SKIP() << "ulimit -v and ASan";
+#ifdef __SANITIZE_ADDRESS__  // this test's build, so also the `sast` it runs (the same tree's)
+  GTEST_SKIP() << "ulimit -v and ASan";
+#endif
   const fs::path big = dir_ / "big.yaml";
   {
     std::ofstream out(big);
