@@ -8,6 +8,14 @@ import sast
 from conftest import data, run_sast, swap2_dict
 
 
+def bad_swap2():
+    """swap2 with c1 pushed into c0 at the start and c0 in the air in the goal."""
+    d = swap2_dict()
+    d["start"]["c1"] = {"xyz": [0.52, -0.1, 0.025]}  # into c0
+    d["goal"]["c0"] = {"xyz": [0.5, 0.1, 0.15]}  # in the air: it falls
+    return sast.Problem.from_dict(d)
+
+
 def test_a_valid_problem_is_valid_as_sast_check_says(swap2):
     verdict = sast.check(swap2)
     assert verdict and verdict.valid
@@ -19,10 +27,7 @@ def test_a_valid_problem_is_valid_as_sast_check_says(swap2):
 
 
 def test_the_details_are_those_of_sast_check_json(tmp_path):
-    d = swap2_dict()
-    d["start"]["c1"] = {"xyz": [0.52, -0.1, 0.025]}  # into c0
-    d["goal"]["c0"] = {"xyz": [0.5, 0.1, 0.15]}  # in the air: it falls
-    problem = sast.Problem.from_dict(d)
+    problem = bad_swap2()
     path = str(tmp_path / "bad.yaml")
     problem.save(path)
     verdict = sast.check(problem)
@@ -51,6 +56,19 @@ def test_the_details_are_those_of_sast_check_json(tmp_path):
     fixed = problem.goal
     fixed[0] = {"xyz": [0.5, 0.1, 0.025]}
     assert sast.check_arrangement(problem, fixed).message == "valid"
+
+
+def test_fresh_processes_agree(tmp_path):
+    # `sast check` judges start and goal on two threads, each with its own simulator. ODE (as
+    # Debian builds it) keeps one cache of geom poses for all threads; until geoms were created
+    # and destroyed under a lock, about one fresh process in 20 aborted inside ODE (bad boxes in
+    # its hash space). The race showed in fresh processes only, so this runs many.
+    path = str(tmp_path / "bad.yaml")
+    bad_swap2().save(path)
+    runs = [run_sast("check", path, "--json") for _ in range(100)]
+    statuses = [status for status, _, _ in runs]
+    assert statuses == [1] * len(runs), [(s, err) for s, _, err in runs if s != 1][:2]
+    assert all(out == runs[0][1] for _, out, _ in runs)
 
 
 def test_the_simulation_runs_without_the_gil():

@@ -10,6 +10,7 @@
 #include <dart/collision/dart/DARTCollisionDetector.hpp>
 #include <dart/collision/fcl/FCLCollisionDetector.hpp>
 #include <dart/collision/ode/OdeCollisionDetector.hpp>
+#include <dart/collision/ode/OdeCollisionObject.hpp>
 #include <dart/constraint/BoxedLcpConstraintSolver.hpp>
 #include <dart/constraint/ContactConstraint.hpp>
 #include <dart/constraint/DantzigBoxedLcpSolver.hpp>
@@ -70,8 +71,6 @@ class OdeGuard {
   ~OdeGuard() { mutex().unlock(); }
   static void unlock() { mutex().unlock(); }
   static void relock() { mutex().lock(); }
-
- private:
   static std::mutex& mutex() {
     static std::mutex m;
     return m;
@@ -99,10 +98,28 @@ void spreadContacts(std::vector<dc::Contact>& contacts, std::size_t keep) {
   contacts = std::move(kept);
 }
 
+/// An ODE collision object (an ODE geom and body), created and destroyed under OdeGuard's lock.
+/// ODE as Debian builds it (without ODE_EXT_mt_collisions) keeps a one-entry cache of geom
+/// poses in a plain global: every geom takes a pose from it when it is created, gives it back
+/// when it is attached to a body (DART attaches every object's geom), and when it is destroyed.
+/// Two threads creating or destroying geoms at once can take the same pose, and the geom whose
+/// pose was freed under it later has a garbage box: ODE's hash space then aborts the process
+/// ("aabbBound >= dMinIntExact" in collide()). `sast check` judging start and goal on two
+/// threads hit it about once in 20 runs; every thread of the planner has its own simulator.
+class LockedOdeObject : private OdeGuard, public dc::OdeCollisionObject {
+ public:
+  LockedOdeObject(dc::OdeCollisionDetector* detector, const dd::ShapeFrame* frame)
+      : OdeCollisionObject(detector, frame) {
+    unlock();
+  }
+  ~LockedOdeObject() override { relock(); }
+};
+
 /// ODE's detector, created and destroyed under a lock: each one initialises ODE (dInitODE2) and
 /// closes it (dCloseODE) through a process-wide counter that ODE does not guard, and every thread
 /// of the planner has its own simulator. OdeGuard is the first base: it locks before
-/// OdeCollisionDetector is built and unlocks after it is destroyed.
+/// OdeCollisionDetector is built and unlocks after it is destroyed. Its collision objects are
+/// LockedOdeObjects, and refreshing one (a shape that changed) rebuilds its geom under the lock.
 ///
 /// ODE reports up to 8 contacts where a cylinder's end rests on a face (a box face, 4 points)
 /// and 9 between two cylinders' ends; the contact LCP grows with their number, so each pair of
@@ -129,6 +146,14 @@ class LockedOdeDetector : private OdeGuard, public dc::OdeCollisionDetector {
 
  private:
   explicit LockedOdeDetector(std::size_t per_pair) : per_pair_(per_pair) { unlock(); }
+
+  std::unique_ptr<dc::CollisionObject> createCollisionObject(const dd::ShapeFrame* frame) override {
+    return std::make_unique<LockedOdeObject>(this, frame);
+  }
+  void refreshCollisionObject(dc::CollisionObject* object) override {
+    const std::lock_guard<std::mutex> lock(mutex());
+    OdeCollisionDetector::refreshCollisionObject(object);
+  }
 
   /// At most per_pair_ contacts for each pair of shapes in `result`, in their order. Linear in
   /// the number of contacts (a hash of the unordered pair): a table carrying hundreds of
