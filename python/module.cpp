@@ -326,7 +326,9 @@ void bindPlanner(py::module_& m) {
              "s, simulated time allowed for a sample to come to rest")
       .field("pose_attempts", &SamplerParams::pose_attempts,
              "pose redraws allowed to remove intersections, then restart")
-      .field("queue_size", &SamplerParams::queue_size, "samples kept ready per thread");
+      .field("queue_size", &SamplerParams::queue_size, "samples kept ready per thread")
+      .field("search_samples", &SamplerParams::search_samples,
+             "the search runs sampling rounds itself while it waits for a sample (same samples)");
 
   Params<SastParams>(m, "SastParams",
                      "Parameters of a SAST run (`sast plan`); Stable() itself is the problem's "
@@ -364,6 +366,7 @@ void bindPlanner(py::module_& m) {
       .readonly("stability_reused", &SastProfile::stability_reused)
       .readonly("samples", &SastProfile::samples)
       .readonly("sample_rounds", &SastProfile::sample_rounds)
+      .readonly("search_rounds", &SastProfile::search_rounds)
       .readonly("extends", &SastProfile::extends)
       .readonly("moves", &SastProfile::moves)
       .readonly("collisions", &SastProfile::collisions)

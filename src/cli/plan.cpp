@@ -170,8 +170,8 @@ void addPlan(CLI::App& app, int& status) {
                   "self-contained 3D replay of the plan (as `sast view`), written only when a "
                   "complete plan is found");
   cmd->add_option("--seed", opts->seed,
-                  "random seed (default: drawn at random and reported); with --threads 1 the "
-                  "same seed gives the same search")
+                  "random seed (default: drawn at random and reported); the same seed gives the "
+                  "same search, with any number of threads")
       ->check(CLI::Validator(seedError, "UINT"));
   cmd->add_option("--timeout", opts->timeout, "search time limit (s)")
       ->check(inRange(kMinTimeout, kMaxTimeout, " s"))

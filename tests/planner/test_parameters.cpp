@@ -27,13 +27,14 @@ TEST(RunParameters, EveryFieldByDottedKeyWithItsValueAndType) {
   search.motion.robot.closed_form_ik = false;
   search.sampler.orientation = SampleOrientation::Uniform;
   search.sampler.queue_size = 9;
+  search.sampler.search_samples = false;
   search.motion_checks = false;
   search.seed = 99;
   const RunParameters p = runParameters(search);
   const auto m = byKey(p);
-  // time_limit, 14 motion fields and 14 of its robot's, 7 sampler fields, motion_checks,
+  // time_limit, 14 motion fields and 14 of its robot's, 8 sampler fields, motion_checks,
   // move_attempts; not the seed.
-  EXPECT_EQ(p.size(), 38u);
+  EXPECT_EQ(p.size(), 39u);
   EXPECT_EQ(p.front().first, "time_limit");
   EXPECT_EQ(m.at("time_limit"), ParameterValue(42.5));
   EXPECT_EQ(m.at("motion.resolution"), ParameterValue(MotionParams{}.resolution));
@@ -47,6 +48,7 @@ TEST(RunParameters, EveryFieldByDottedKeyWithItsValueAndType) {
   EXPECT_EQ(m.at("sampler.orientation"), ParameterValue(std::string("uniform")));
   EXPECT_EQ(m.at("sampler.queue_size"), ParameterValue(std::int64_t{9}));
   EXPECT_EQ(m.at("sampler.threads"), ParameterValue(std::int64_t{1}));
+  EXPECT_EQ(m.at("sampler.search_samples"), ParameterValue(false));
   EXPECT_EQ(m.at("motion_checks"), ParameterValue(false));
   EXPECT_EQ(m.at("move_attempts"), ParameterValue(std::int64_t{1}));
   EXPECT_EQ(m.count("seed"), 0u);

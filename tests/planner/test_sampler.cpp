@@ -140,6 +140,45 @@ TEST(ArrangementSampler, SeveralThreadsProduceDistinctSamples) {
   }
 }
 
+// Round r's sample depends on the seed and r alone, so any number of threads, with or without
+// the caller running rounds while it waits, gives the same samples in the same order, to the
+// bit. reverse3's rounds settle three cubes dropped from random heights (chaotic: any
+// difference in a simulator's state would show), and some fail.
+TEST(ArrangementSampler, ThreadsAndTheCallersHelpDoNotChangeTheSamples) {
+  const Problem problem = loadProblem(kData + "reverse3.yaml");
+  constexpr int kSamples = 12;
+  SamplerParams alone;
+  alone.search_samples = false;
+  const std::vector<Arrangement> reference = firstSamples(problem, alone, 7, kSamples);
+  for (int threads : {1, 2, 3}) {
+    for (bool help : {false, true}) {
+      SamplerParams params;
+      params.threads = threads;
+      params.search_samples = help;
+      params.queue_size = 1;  // the caller waits often, so it runs rounds too
+      const std::vector<Arrangement> s = firstSamples(problem, params, 7, kSamples);
+      for (int i = 0; i < kSamples; ++i)
+        EXPECT_TRUE(approxEqual(s[i], reference[i], 0.0))
+            << threads << " thread(s), help " << help << ", sample " << i;
+    }
+  }
+}
+
+TEST(ArrangementSampler, TheCallerRunsRoundsWhileItWaits) {
+  const Problem problem = loadProblem(kData + "reverse3.yaml");
+  SamplerParams params;
+  params.queue_size = 1;
+  ArrangementSampler sampler(problem, params, 3);
+  const auto never = ompl::base::plannerNonTerminatingCondition();
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(sampler.next(never).has_value());
+  EXPECT_GT(sampler.callerRounds(), 0u);
+  EXPECT_GE(sampler.rounds(), 10u);
+  params.search_samples = false;
+  ArrangementSampler waiting(problem, params, 3);
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(waiting.next(never).has_value());
+  EXPECT_EQ(waiting.callerRounds(), 0u);
+}
+
 TEST(ArrangementSampler, NextReturnsNothingOnceTerminated) {
   const Problem problem = loadProblem(kData + "swap2.yaml");
   ArrangementSampler sampler(problem, SamplerParams{}, 1);

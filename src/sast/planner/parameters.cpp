@@ -77,6 +77,7 @@ void record(Recorder r, const SamplerParams& s) {
   r.real("settle_time", s.settle_time);
   r.integer("pose_attempts", s.pose_attempts);
   r.integer("queue_size", static_cast<std::int64_t>(s.queue_size));
+  r.flag("search_samples", s.search_samples);
 }
 
 void record(Recorder r, const SastParams& search) {

@@ -97,10 +97,10 @@ std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rn
 
 ArrangementSampler::ArrangementSampler(const Problem& problem, SamplerParams params,
                                        std::uint64_t seed)
-    : problem_(problem), params_(params) {
+    : problem_(problem), params_(params), seed_(seed) {
   const int n = std::max(1, params_.threads);
   capacity_ = params_.queue_size * static_cast<std::size_t>(n);
-  for (int i = 0; i < n; ++i) threads_.emplace_back(&ArrangementSampler::run, this, i, seed);
+  for (int i = 0; i < n; ++i) threads_.emplace_back(&ArrangementSampler::run, this);
 }
 
 ArrangementSampler::~ArrangementSampler() {
@@ -112,19 +112,26 @@ ArrangementSampler::~ArrangementSampler() {
   for (std::thread& t : threads_) t.join();
 }
 
-void ArrangementSampler::run(int index, std::uint64_t seed) {
-  std::mt19937_64 rng = makeRng(seed, 1 + static_cast<std::uint64_t>(index));
+void ArrangementSampler::runRound(Simulator& sim, std::size_t r, const std::function<bool()>& stop,
+                                  std::unique_lock<std::mutex>& lock) {
+  lock.unlock();
+  std::mt19937_64 rng = makeRng(seed_, 1 + static_cast<std::uint64_t>(r));
+  std::optional<Arrangement> sample = sampleArrangement(sim, rng, params_, stop);
+  lock.lock();
+  ++rounds_;
+  if (sample) ++ready_;
+  done_.emplace(r, std::move(sample));
+  ready_cv_.notify_one();
+}
+
+void ArrangementSampler::run() {
   Simulator sim(problem_);
   const std::function<bool()> stop = [this] { return stop_.load(); };
-  while (!stop_) {
-    std::optional<Arrangement> sample = sampleArrangement(sim, rng, params_, stop);
-    std::unique_lock<std::mutex> lock(mutex_);
-    ++rounds_;
-    if (!sample) continue;
-    space_.wait(lock, [&] { return stop_ || queue_.size() < capacity_; });
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    space_.wait(lock, [&] { return stop_ || roomForRound(); });
     if (stop_) return;
-    queue_.push_back(std::move(*sample));
-    ready_.notify_one();
+    runRound(sim, next_round_++, stop, lock);
   }
 }
 
@@ -133,18 +140,38 @@ std::optional<Arrangement> ArrangementSampler::next(
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     if (ptc) return std::nullopt;
-    if (!queue_.empty()) break;
-    ready_.wait_for(lock, std::chrono::milliseconds(20));
+    // Past the failed rounds at the front, to the next successful one.
+    for (auto it = done_.begin(); it != done_.end() && it->first == next_sample_;
+         it = done_.begin()) {
+      ++next_sample_;
+      std::optional<Arrangement> sample = std::move(it->second);
+      done_.erase(it);
+      if (!sample) continue;
+      --ready_;
+      space_.notify_one();
+      return sample;
+    }
+    if (params_.search_samples && roomForRound()) {
+      // Round next_sample_ is still running on a thread (or not begun): rather than idle, run
+      // the first round nobody has begun.
+      if (!caller_sim_) caller_sim_.emplace(problem_);
+      ++caller_rounds_;
+      runRound(
+          *caller_sim_, next_round_++, [&] { return ptc(); }, lock);
+      continue;
+    }
+    ready_cv_.wait_for(lock, std::chrono::milliseconds(20));
   }
-  Arrangement sample = std::move(queue_.front());
-  queue_.pop_front();
-  space_.notify_one();
-  return sample;
 }
 
 std::size_t ArrangementSampler::rounds() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return rounds_;
+}
+
+std::size_t ArrangementSampler::callerRounds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return caller_rounds_;
 }
 
 }  // namespace sast

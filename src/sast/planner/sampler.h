@@ -9,8 +9,8 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -44,6 +44,9 @@ struct SamplerParams {
   double settle_time = 1.0;      ///< s, simulated time allowed for a sample to come to rest
   int pose_attempts = 1000;      ///< pose redraws allowed to remove intersections, then restart
   std::size_t queue_size = 4;    ///< samples kept ready per thread
+  /// The caller of ArrangementSampler::next() (the search) runs rounds itself while it waits for
+  /// a sample instead of idling; the samples are the same, only sooner.
+  bool search_samples = true;
 };
 
 /// A generator for random stream `stream` of a run seeded with `seed`: distinct streams are
@@ -66,9 +69,12 @@ std::optional<Arrangement> sampleArrangement(Simulator& sim, std::mt19937_64& rn
                                              const SamplerParams& params,
                                              const std::function<bool()>& stop = {});
 
-/// A pool of params.threads threads, each producing settled arrangements with its own Simulator
-/// and random generator (makeRng(seed, 1 + thread index)) into a queue. With one
-/// thread the sequence of samples is a function of the seed alone.
+/// SampleArrangement's rounds 0, 1, 2, ... run by a pool of params.threads threads, each with its
+/// own Simulator, and (params.search_samples) by the caller of next() while it waits. Round r
+/// draws from its own generator, makeRng(seed, 1 + r), and starts from a freshly placed world,
+/// so its sample is a function of the seed and r alone, whichever thread runs it; next() gives
+/// the successful rounds' samples in the order of r. The sequence of samples is therefore the
+/// same for any number of threads, with or without the caller's help.
 class ArrangementSampler {
  public:
   ArrangementSampler(const Problem& problem, SamplerParams params, std::uint64_t seed);
@@ -78,23 +84,37 @@ class ArrangementSampler {
   ArrangementSampler(const ArrangementSampler&) = delete;
   ArrangementSampler& operator=(const ArrangementSampler&) = delete;
 
-  /// The next sample in production order; waits for one. nullopt as soon as `ptc` holds.
+  /// The next sample in the order of rounds; waits for it, meanwhile running rounds itself when
+  /// params.search_samples. nullopt as soon as `ptc` holds. Called by one thread at a time.
   std::optional<Arrangement> next(const ompl::base::PlannerTerminationCondition& ptc);
 
-  /// Rounds of sampleArrangement() run so far by all threads (successful or not).
+  /// Rounds of sampleArrangement() finished so far (successful or not), by all threads.
   std::size_t rounds() const;
+  /// Of which run by the caller of next().
+  std::size_t callerRounds() const;
 
  private:
-  void run(int index, std::uint64_t seed);
+  void run();
+  /// Whether a thread may start another round: fewer successful samples wait than capacity_.
+  bool roomForRound() const { return ready_ < capacity_; }
+  /// Runs round r with `sim` (no lock held) and files its result (under the lock).
+  void runRound(Simulator& sim, std::size_t r, const std::function<bool()>& stop,
+                std::unique_lock<std::mutex>& lock);
 
   const Problem problem_;
   SamplerParams params_;
+  std::uint64_t seed_;
   mutable std::mutex mutex_;
-  std::condition_variable ready_;  ///< a sample was queued
-  std::condition_variable space_;  ///< a sample was taken
-  std::deque<Arrangement> queue_;
-  std::size_t capacity_ = 0;  ///< queue length at which producers wait
+  std::condition_variable ready_cv_;                        ///< a round finished
+  std::condition_variable space_;                           ///< a sample was taken
+  std::map<std::size_t, std::optional<Arrangement>> done_;  ///< finished rounds not yet passed
+  std::size_t next_round_ = 0;   ///< the first round no thread has started
+  std::size_t next_sample_ = 0;  ///< the round next() looks at next
+  std::size_t ready_ = 0;        ///< successful rounds in done_
+  std::size_t capacity_ = 0;     ///< ready_ at which threads wait
   std::size_t rounds_ = 0;
+  std::size_t caller_rounds_ = 0;
+  std::optional<Simulator> caller_sim_;  ///< next()'s own, built when it first runs a round
   std::atomic<bool> stop_{false};  ///< set under mutex_, read without it by sampleArrangement()
   std::vector<std::thread> threads_;
 };

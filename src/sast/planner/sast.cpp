@@ -49,12 +49,12 @@ std::string profileSummary(const SastProfile& p) {
   return fmt::format(
       "time (s): sample wait {:.2f}, nearest {:.3f}, collision {:.2f}, stability {:.2f}, "
       "grasps {:.2f}, motion {:.2f}; {} stability checks ({} from memory); {} samples of {} "
-      "rounds, {} extends, {} moves: {} "
+      "rounds ({} by the search), {} extends, {} moves: {} "
       "collide, {} unstable, {} without grasp ({} without IK, {} without straight segments), {} "
       "without motion, {} edges",
       p.sample_wait, p.nearest, p.collision, p.stability, p.grasps, p.motion, p.stability_checks,
-      p.stability_reused, p.samples, p.sample_rounds, p.extends, p.moves, p.collisions, p.unstable,
-      p.no_grasp, p.no_ik, p.no_straight, p.no_motion, p.edges);
+      p.stability_reused, p.samples, p.sample_rounds, p.search_rounds, p.extends, p.moves,
+      p.collisions, p.unstable, p.no_grasp, p.no_ik, p.no_straight, p.no_motion, p.edges);
 }
 
 std::vector<std::pair<std::string, double>> profileTimes(const SastProfile& p) {
@@ -67,6 +67,7 @@ std::vector<std::pair<std::string, std::size_t>> profileCounts(const SastProfile
           {"stability_reused", p.stability_reused},
           {"samples", p.samples},
           {"sample_rounds", p.sample_rounds},
+          {"search_rounds", p.search_rounds},
           {"extends", p.extends},
           {"moves", p.moves},
           {"collisions", p.collisions},
@@ -391,7 +392,7 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
 
   // SampleArrangement's threads start before the start and goal checks: building their
   // simulators and drawing the first samples overlaps those checks, which the search would
-  // otherwise wait for (the samples are the same: each thread draws from its own seeded stream).
+  // otherwise wait for (the samples are the same: each round draws from its own seeded stream).
   std::optional<ArrangementSampler> sampler;
   sampler.emplace(problem_, params_.sampler, params_.seed);
   if (std::optional<std::string> why = invalidity(problem_.start())) {
@@ -448,6 +449,7 @@ SastResult Sast::solve(const std::atomic<bool>* interrupt, ProgressFn progress) 
       std::swap(a, b);  // Swap(T_a, T_b)
     }
     profile_.sample_rounds = sampler->rounds();
+    profile_.search_rounds = sampler->callerRounds();
     sampler.reset();  // its threads stop
   }
   if (!connection) {

@@ -70,13 +70,16 @@ struct SastProfile {
   std::size_t stability_checks = 0;  ///< Stable() questions asked (start and goal included)
   /// of which answered from the simulator's memory of verdicts (SimulatorOptions::reuse_verdicts)
   std::size_t stability_reused = 0;
-  std::size_t samples = 0;        ///< arrangements taken from the sampler
-  std::size_t sample_rounds = 0;  ///< sampling rounds run by the sampler threads
-  std::size_t extends = 0;        ///< Extend calls
-  std::size_t moves = 0;          ///< object moves attempted in Extend
-  std::size_t collisions = 0;     ///< moves rejected by CollisionFree(α_next)
-  std::size_t unstable = 0;       ///< moves rejected by Stable(α_cur \ o) or Stable(α_next)
-  std::size_t no_grasp = 0;       ///< moves whose SampleGraspConfs failed
+  std::size_t samples = 0;  ///< arrangements taken from the sampler
+  std::size_t sample_rounds =
+      0;  ///< sampling rounds finished, by the sampler threads and the search
+  /// of which run by the search itself while it waited for a sample (SamplerParams::search_samples)
+  std::size_t search_rounds = 0;
+  std::size_t extends = 0;     ///< Extend calls
+  std::size_t moves = 0;       ///< object moves attempted in Extend
+  std::size_t collisions = 0;  ///< moves rejected by CollisionFree(α_next)
+  std::size_t unstable = 0;    ///< moves rejected by Stable(α_cur \ o) or Stable(α_next)
+  std::size_t no_grasp = 0;    ///< moves whose SampleGraspConfs failed
   /// of which no IK solution at the pick or the place pose for any grasp tried (Unreachable);
   /// the others had IK solutions that all collided (GraspInCollision) or all failed on a
   /// straight segment (no_straight)
