@@ -44,6 +44,22 @@ TEST(CollisionScene, ReadyConfigurationIsFreeAndACubeOnALinkIsNot) {
   EXPECT_NE(why.find("c0"), std::string::npos) << why;
 }
 
+// Building a scene calibrates its pair rules on random configurations of the arm; the arm is
+// left where it was, for either collision model.
+TEST(CollisionScene, BuildingItLeavesTheArmWhereItWas) {
+  const Problem p = cubeProblem({cubeAt(0.5, 0.3)});
+  for (CollisionModel model : {CollisionModel::Exact, CollisionModel::Capsules}) {
+    Robot robot(p.robot());
+    JointVector q = test::startOf(p);
+    q[0] = 0.4;
+    q[3] = -1.9;
+    robot.setPositions(q);
+    const Eigen::VectorXd before = robot.skeleton()->getPositions();
+    const CollisionScene scene(p, robot, 0.002, model);
+    EXPECT_EQ(robot.skeleton()->getPositions(), before) << static_cast<int>(model);
+  }
+}
+
 TEST(CollisionScene, SpheresAndCylindersCollideWithTheCapsuleLinks) {
   // FCL's contact-free primitive tests miss sphere and cylinder overlaps; the scene must not.
   const Problem base = cubeProblem({cubeAt(0.5, 0.3)});

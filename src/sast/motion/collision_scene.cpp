@@ -58,6 +58,21 @@ ShapePtr makeShape(const Shape& s) {
   return nullptr;
 }
 
+/// Puts a skeleton's joint positions back as they were found when it goes out of scope: the
+/// calibrations move the arm, and the skeleton's users may read its poses.
+class PositionsKept {
+ public:
+  explicit PositionsKept(dart::dynamics::Skeleton& skeleton)
+      : skeleton_(skeleton), found_(skeleton.getPositions()) {}
+  ~PositionsKept() { skeleton_.setPositions(found_); }
+  PositionsKept(const PositionsKept&) = delete;
+  PositionsKept& operator=(const PositionsKept&) = delete;
+
+ private:
+  dart::dynamics::Skeleton& skeleton_;
+  const Eigen::VectorXd found_;
+};
+
 }  // namespace
 
 struct CollisionScene::Impl {
@@ -187,31 +202,30 @@ struct CollisionScene::Impl {
       for (int b = 0; b < stride; ++b)
         candidate[a * stride + b] = b < parts ? a < b && self_checked[a][b] : near_base[a];
     calibrating = true;
-    // The samples move the arm; the skeleton is left as it was found (the capsule model's scene
-    // builds this one too, and its users may read the skeleton's poses).
-    const Eigen::VectorXd found = robot.skeleton()->getPositions();
-    std::mt19937_64 rng(1);
-    for (int k = 0; k < kCalibrationSamples; ++k) {
-      const JointVector q = randomConfiguration(robot, rng);
-      robot.setPositions(q);
-      seen.assign(candidate.size(), false);
-      dart::collision::CollisionResult result;
-      while (group->collide(option, &result)) {
-        const auto& c = result.getContact(0);
-        seen[pairKey(entry(c.collisionObject1), entry(c.collisionObject2))] = true;
-        result.clear();
-      }
-      for (int i = 0; i < parts * stride; ++i) {
-        if (i % stride < parts) {
-          candidate[i] = candidate[i] && seen[i];
-        } else if (seen[i]) {
-          mounted[i] = true;
-          candidate[i] = false;
+    {
+      const PositionsKept kept(*robot.skeleton());  // the samples move the arm
+      std::mt19937_64 rng(1);
+      for (int k = 0; k < kCalibrationSamples; ++k) {
+        const JointVector q = randomConfiguration(robot, rng);
+        robot.setPositions(q);
+        seen.assign(candidate.size(), false);
+        dart::collision::CollisionResult result;
+        while (group->collide(option, &result)) {
+          const auto& c = result.getContact(0);
+          seen[pairKey(entry(c.collisionObject1), entry(c.collisionObject2))] = true;
+          result.clear();
+        }
+        for (int i = 0; i < parts * stride; ++i) {
+          if (i % stride < parts) {
+            candidate[i] = candidate[i] && seen[i];
+          } else if (seen[i]) {
+            mounted[i] = true;
+            candidate[i] = false;
+          }
         }
       }
     }
     calibrating = false;
-    robot.skeleton()->setPositions(found);
     mount.assign(parts, std::vector<bool>(obstacles, false));
     for (int a = 0; a < parts; ++a)
       for (int b = 0; b < stride; ++b) {
@@ -357,13 +371,11 @@ CollisionScene::CollisionScene(const Problem& problem, Robot& robot, double held
   // has a mesh, are confirmed with the exact shapes, so the exact scene is built for it too.
   impl_ = std::make_unique<Impl>(problem, robot, held_tolerance);
   if (model == CollisionModel::Capsules) {
-    // Its calibration moves the arm; the skeleton is left as it was found.
-    const Eigen::VectorXd found = robot.skeleton()->getPositions();
+    const PositionsKept kept(*robot.skeleton());  // its calibration moves the arm
     Impl* exact = impl_.get();
     capsules_ = std::make_unique<CapsuleScene>(
         problem, robot, held_tolerance,
         [exact](const JointVector& q, int a, int b) { return exact->bodiesCollide(q, a, b); });
-    robot.skeleton()->setPositions(found);
   }
   objects_ = problem.objects().size();
 }
