@@ -14,9 +14,20 @@ def test_draws_solve_times_and_the_scaling_of_stacks(tmp_path):
     subprocess.run([SAST, "-q", "bench", "stacks", "--objects", "2,3", "--trials", "1",
                     "--timeout", "60", "--no-simplify", "--log", str(log), "--summary",
                     str(tmp_path / "bench.md")], check=True)
-    done = subprocess.run([sys.executable, PLOT, str(log), "-o", str(tmp_path)],
-                          capture_output=True, text=True)
+    table = tmp_path / "table.md"
+    done = subprocess.run([sys.executable, PLOT, str(log), "-o", str(tmp_path), "--table",
+                           str(table)], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
+    assert f"wrote {table}" in done.stderr
+    rows = {line.split(" | ")[0]: line.split(" | ") for line in table.read_text().splitlines()}
+    # Each row: planner, solved, solve time, nodes, found length, simplify time, simplified
+    # length, minimum (2N for stacks-N), share at the minimum, feasible, valid.
+    for n in (2, 3):
+        row = rows[f"| SAST stacks-{n}"]
+        assert row[1] == "1/1", row
+        assert row[7] == str(2 * n), row
+        assert row[9] == "1/1", row
+    assert "| 3 | " in table.read_text()  # the per-move profile of stacks-3
     for name in ("solve_times.png", "scaling.png"):
         data = (tmp_path / name).read_bytes()
         assert data.startswith(PNG), name
