@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// How many fields a library struct has, so that the module binds every one of them: a field
+// That the module binds every field of a library struct (fieldCount(), core/params.h): a field
 // added to a parameter struct or a report in the library and not to the module makes
 // `import sast` fail, naming the struct (parameters map one to one to Python keywords).
 #pragma once
@@ -13,36 +13,11 @@
 #include <type_traits>
 #include <utility>
 
+#include "sast/core/params.h"
+
 namespace sast::python {
 
-namespace detail {
-/// Converts to any field's type, to probe aggregate initialisation.
-struct AnyField {
-  template <class U>
-  operator U() const;  // NOLINT: implicit on purpose; declared only, used unevaluated
-};
-
-template <class T, class... A>
-auto bracesTest(int) -> decltype(void(T{std::declval<A>()...}), std::true_type{});
-template <class T, class... A>
-std::false_type bracesTest(...);
-
-template <class T, std::size_t... I>
-constexpr bool initializableFrom(std::index_sequence<I...>) {
-  return decltype(bracesTest<T, decltype((void)I, AnyField{})...>(0))::value;
-}
-}  // namespace detail
-
-/// The number of fields of the aggregate T (a plain struct without base classes): the most
-/// initialisers T{...} accepts.
-template <class T, std::size_t N = 0>
-constexpr std::size_t fieldCount() {
-  static_assert(std::is_aggregate_v<T>, "fieldCount needs a plain struct");
-  if constexpr (detail::initializableFrom<T>(std::make_index_sequence<N + 1>{}))
-    return fieldCount<T, N + 1>();
-  else
-    return N;
-}
+using sast::fieldCount;
 
 /// Throws std::logic_error (an ImportError of the module) unless `bound` is T's field count.
 template <class T>

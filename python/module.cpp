@@ -205,12 +205,7 @@ void bindData(py::module_& m) {
 
 void bindTiming(py::module_& m) {
   Params<TimingParams>(m, "TimingParams",
-                       "How time_plan() times a plan (`sast plan` / `sast trajectory` flags).")
-      .field("velocity_scale", &TimingParams::velocity_scale,
-             "fraction of each joint's velocity limit used")
-      .field("acceleration_scale", &TimingParams::acceleration_scale,
-             "fraction of each joint's acceleration limit used")
-      .field("gripper_time", &TimingParams::gripper_time, "s to close or open the gripper");
+                       "How time_plan() times a plan (`sast plan` / `sast trajectory` flags).");
   m.def(
       "time_plan",
       [](const Problem& problem, const Plan& plan, const TimingParams& params,
@@ -221,9 +216,7 @@ void bindTiming(py::module_& m) {
       "The plan's timing (a list of StepTiming for Plan.timing): time-optimal along its exact "
       "paths within the robot's joint velocity and acceleration limits (docs/motion.md).");
   Params<TrajectoryExportParams>(m, "TrajectoryExportParams",
-                                 "How a timed plan's trajectory is exported.")
-      .field("period", &TrajectoryExportParams::period,
-             "s between samples; 0: the timing's own points");
+                                 "How a timed plan's trajectory is exported.");
   m.def(
       "trajectory_to_ros",
       [](const Plan& plan, bool json, const TrajectoryExportParams& params, const py::kwargs& kw) {
@@ -257,92 +250,15 @@ void bindPlanner(py::module_& m) {
       .value("Exact", CollisionModel::Exact,
              "the robot's own collision shapes through FCL (`--exact-checks`)");
 
-  Params<RobotParams>(m, "RobotParams", "IK and grasp tuning of the robot (docs/robot.md).")
-      .field("panda_q7_samples", &RobotParams::panda_q7_samples,
-             "Panda: values of q7 tried per IK query")
-      .field("ik_restarts", &RobotParams::ik_restarts, "URDF arms: restarts per IK query")
-      .field("ik_iterations", &RobotParams::ik_iterations, "URDF arms: iterations per restart")
-      .field("ik_seed_table", &RobotParams::ik_seed_table,
-             "URDF arms: seed configurations sampled at construction")
-      .field("ik_stall_window", &RobotParams::ik_stall_window,
-             "URDF arms: iterations over which a restart's error must halve; 0: never")
-      .field("ik_self_motion_steps", &RobotParams::ik_self_motion_steps,
-             "redundant URDF arms: solutions walked along the self-motion per restart")
-      .field("ik_self_motion_step", &RobotParams::ik_self_motion_step,
-             "rad: largest joint change of a self-motion step")
-      .field("closed_form_ik", &RobotParams::closed_form_ik,
-             "URDF arms with the Panda's chain: closed-form IK")
-      .field("ik_tolerance", &RobotParams::ik_tolerance,
-             "m and rad: a solution's largest TCP error")
-      .field("ik_distinct", &RobotParams::ik_distinct,
-             "rad: solutions closer than this count as one")
-      .field("grasp_clearance", &RobotParams::grasp_clearance,
-             "m: free space between each open finger and the object")
-      .field("cylinder_grasp_angles", &RobotParams::cylinder_grasp_angles,
-             "cylinders: grasp angles per full turn")
-      .field("fingertip_clearance", &RobotParams::fingertip_clearance,
-             "m: fingertips short of the face opposite the approached one")
-      .field("grasp_min_contact", &RobotParams::grasp_min_contact,
-             "m: least finger contact along the approach");
+  Params<RobotParams>(m, "RobotParams", "IK and grasp tuning of the robot (docs/robot.md).");
 
-  Params<MotionParams>(m, "MotionParams", "Parameters of the motion planner (docs/motion.md).")
-      .field("transit_timeout", &MotionParams::transit_timeout, "s of RRTConnect per TRANSIT")
-      .field("transfer_timeout", &MotionParams::transfer_timeout, "s of RRTConnect per TRANSFER")
-      .field("resolution", &MotionParams::resolution,
-             "rad: largest joint change between states checked along a motion")
-      .field("waypoint_step", &MotionParams::waypoint_step,
-             "rad: largest joint change between consecutive returned waypoints")
-      .field("held_tolerance", &MotionParams::held_tolerance,
-             "m: how deep the held object may sink vertically into its support")
-      .field("transfer_clearance", &MotionParams::transfer_clearance,
-             "m: distance the hand and the held object keep from the other objects in the "
-             "free parts of TRANSFER and TRANSIT (states checked that far apart at most); 0: "
-             "none, else in [1e-4, 0.1]")
-      .field("approach_distance", &MotionParams::approach_distance,
-             "m: TRANSIT's straight approach and retreat; 0: none")
-      .field("lift_distance", &MotionParams::lift_distance,
-             "m: TRANSFER's straight lift and descent; 0: none")
-      .field("straight_step", &MotionParams::straight_step,
-             "m: TCP travel between waypoints of a straight segment")
-      .field("straight_tolerance", &MotionParams::straight_tolerance,
-             "m and rad: largest TCP deviation along a straight segment")
-      .field("grasp_attempts", &MotionParams::grasp_attempts,
-             "grasps tried by SampleGraspConfs before giving up")
-      .field("ik_solutions", &MotionParams::ik_solutions, "IK solutions asked for per object pose")
-      .field("robot", &MotionParams::robot, "IK and grasp tuning (RobotParams)")
-      .field("shortcut", &MotionParams::shortcut, "shortcut RRTConnect's paths")
-      .field("collision_model", &MotionParams::collision_model,
-             "the state checks' geometry (`--exact-checks`: Exact)");
+  Params<MotionParams>(m, "MotionParams", "Parameters of the motion planner (docs/motion.md).");
 
-  Params<SamplerParams>(m, "SamplerParams", "Parameters of SampleArrangement.")
-      .field("threads", &SamplerParams::threads, "sampling threads (`--threads`)")
-      .field("orientation", &SamplerParams::orientation,
-             "object orientations drawn (`--uniform-orientations`: Uniform)")
-      .field("reference_share", &SamplerParams::reference_share,
-             "Resting: share of start/goal orientations, in [0, 1]")
-      .field("uniform_share", &SamplerParams::uniform_share,
-             "Resting: share of uniform orientations, in [0, 1]")
-      .field("settle_time", &SamplerParams::settle_time,
-             "s, simulated time allowed for a sample to come to rest")
-      .field("pose_attempts", &SamplerParams::pose_attempts,
-             "pose redraws allowed to remove intersections, then restart")
-      .field("queue_size", &SamplerParams::queue_size, "samples kept ready per thread")
-      .field("search_samples", &SamplerParams::search_samples,
-             "the search runs sampling rounds itself while it waits for a sample (same samples)");
+  Params<SamplerParams>(m, "SamplerParams", "Parameters of SampleArrangement.");
 
   Params<SastParams>(m, "SastParams",
                      "Parameters of a SAST run (`sast plan`); Stable() itself is the problem's "
-                     "`physics:` block.")
-      .field("time_limit", &SastParams::time_limit, "s, the search stops then (`--timeout`)")
-      .field("motion", &SastParams::motion, "TRANSIT / TRANSFER planning (MotionParams)")
-      .field("sampler", &SastParams::sampler, "SampleArrangement (SamplerParams)")
-      .field("seed", &SastParams::seed,
-             "every random generator of the run derives from it (`--seed`)")
-      .field("motion_checks", &SastParams::motion_checks,
-             "False: the paper's ablation, motions planned after the search "
-             "(`--no-motion-checks`)")
-      .field("move_attempts", &SastParams::move_attempts,
-             "SampleGraspConfs + motion rounds per object move in Extend");
+                     "`physics:` block.");
 
   py::enum_<SastStatus>(m, "SastStatus", "How a run ended.")
       .value("Solved", SastStatus::Solved)
@@ -432,17 +348,7 @@ void bindPlanner(py::module_& m) {
           "an exception it raises stops the search and is raised here. Ctrl-C stops the "
           "search and raises KeyboardInterrupt.");
 
-  Params<SimplifyParams>(m, "SimplifyParams", "Parameters of plan simplification.")
-      .field("attempts", &SimplifyParams::attempts,
-             "SampleGraspConfs + motion rounds per replanned step")
-      .field("time_limit", &SimplifyParams::time_limit,
-             "s: no further change is tried after it (`--simplify-time`); 0: no limit")
-      .field("aside_draws", &SimplifyParams::aside_draws,
-             "poses drawn per run of three or more moves of an object, to set it aside in one")
-      .field("aside_tries", &SimplifyParams::aside_tries,
-             "of those collision-free, the roomiest tried as changes")
-      .field("motion", &SimplifyParams::motion,
-             "motion planning of replanned steps (MotionParams; `sast plan` uses the search's)");
+  Params<SimplifyParams>(m, "SimplifyParams", "Parameters of plan simplification.");
 
   py::class_<SimplifyReport> report(m, "SimplifyReport",
                                     "What a simplification did and where its time went.");
@@ -491,28 +397,7 @@ void bindPlanner(py::module_& m) {
 
 void bindValidate(py::module_& m) {
   Params<ValidateParams>(m, "ValidateParams",
-                         "Tolerances and resolutions of validate(), each a `sast validate` flag.")
-      .field("pose_tolerance", &ValidateParams::pose_tolerance, "m and rad: poses that must agree")
-      .field("tcp_tolerance", &ValidateParams::tcp_tolerance,
-             "m and rad: pick/place TCP vs object pose * grasp")
-      .field("joint_tolerance", &ValidateParams::joint_tolerance,
-             "rad: joint limit widening; gap allowed where consecutive paths meet")
-      .field("max_joint_step", &ValidateParams::max_joint_step,
-             "rad: largest change of a joint between consecutive waypoints")
-      .field("resolution", &ValidateParams::resolution,
-             "rad: largest change of a joint between collision-checked configurations")
-      .field("contact_tolerance", &ValidateParams::contact_tolerance,
-             "m: penetration of an object that is contact, not collision")
-      .field("held_tolerance", &ValidateParams::held_tolerance,
-             "m: how deep the held object may sink into another body along a transfer")
-      .field("timing_tolerance", &ValidateParams::timing_tolerance,
-             "rad and rad/s: how closely a timed plan's points follow its paths and each other")
-      .field("execute", &ValidateParams::execute,
-             "replay the plan in the physics simulator (`--no-execute`: False)")
-      .field("execution_speed", &ValidateParams::execution_speed,
-             "rad/s: speed of the fastest joint in the replay")
-      .field("execution_tolerance", &ValidateParams::execution_tolerance,
-             "m: how far an object not held may move in the replay");
+                         "Tolerances and resolutions of validate(), each a `sast validate` flag.");
 
   py::enum_<Check>(m, "Check", "The check that found a plan invalid.")
       .value("None_", Check::None)

@@ -7,20 +7,23 @@
 #include <pybind11/pybind11.h>
 
 #include <algorithm>
+#include <deque>
 #include <exception>
 #include <string>
 #include <vector>
 
 #include "fields.h"
+#include "sast/core/params.h"
 
 namespace sast::python {
 
 namespace py = pybind11;
 
-/// Binds `T` with one read-write attribute per field (field()), a constructor taking the fields
-/// as keywords (an unknown one raises TypeError), one taking a dict of them (so that a dict
-/// converts to T where a T is expected), repr() and to_dict(). At the end of the chain of
-/// field() calls, requireAllBound().
+/// Binds `T` with one read-write attribute per field, a constructor taking the fields as
+/// keywords (an unknown one raises TypeError), one taking a dict of them (so that a dict converts
+/// to T where a T is expected), repr() and to_dict(). A described struct (Described<T>,
+/// core/params.h) gets its fields, with their docs, units and ranges, from its description; any
+/// other one from a chain of field() calls. Then requireAllBound().
 template <class T>
 class Params {
  public:
@@ -50,6 +53,18 @@ class Params {
         },
         "The fields as a dict (nested parameter structs as dicts too).");
     name_() = name;
+    if constexpr (detail::IsDescribed<T>::value) {
+      auto bind = [this](auto member, const ParamInfo& info) {
+        std::string doc = info.doc;
+        if (info.range.lo != info.range.hi || info.range.lo != 0) {
+          doc += "; valid: [" + formatNumber(info.range.lo) + ", " + formatNumber(info.range.hi) +
+                 "]" + (info.unit[0] ? std::string(" ") + info.unit : "") +
+                 (info.zero_allowed ? ", or 0" : "");
+        }
+        field(info.name, member, docs().emplace_back(std::move(doc)).c_str());
+      };
+      Described<T>::fields(bind);
+    }
   }
   ~Params() noexcept(false) {
     if (std::uncaught_exceptions() == 0) requireAllBound<T>(fields().size(), name_().c_str());
@@ -82,6 +97,11 @@ class Params {
   static std::vector<std::string>& fields() {
     static std::vector<std::string> f;
     return f;
+  }
+  /// The docstrings made from descriptions, kept for the module's lifetime.
+  static std::deque<std::string>& docs() {
+    static std::deque<std::string> d;
+    return d;
   }
   static std::string& name_() {
     static std::string n;

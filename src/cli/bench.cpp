@@ -30,8 +30,9 @@ struct BenchOptions {
   bool exact_checks = false;
   std::string shard;  ///< --shard I/N; empty: 1/1
   bool generic_ik = false;
-  std::string log;      ///< empty: none
-  std::string summary;  ///< empty: stdout
+  std::vector<std::string> sets;  ///< --set KEY=VALUE, of the search's parameters
+  std::string log;                ///< empty: none
+  std::string summary;            ///< empty: stdout
 };
 
 /// "I/N" with 1 <= I <= N <= kMaxShards: I and N; nullopt otherwise.
@@ -71,13 +72,15 @@ void writeResults(const BenchExperiment& experiment, const std::string& log,
 }
 
 int runBench(BenchOptions opts) {
-  opts.params.motion_checks = !opts.no_motion_checks;
-  if (opts.uniform_orientations) opts.params.orientation = SampleOrientation::Uniform;
+  SastParams& search = opts.params.search;
+  search.motion_checks = !opts.no_motion_checks;
+  if (opts.uniform_orientations) search.sampler.orientation = SampleOrientation::Uniform;
   opts.params.simplify = !opts.no_simplify;
-  if (opts.exact_checks) opts.params.collision_model = CollisionModel::Exact;
+  if (opts.exact_checks) search.motion.collision_model = CollisionModel::Exact;
   if (!opts.shard.empty())
     std::tie(opts.params.shard_index, opts.params.shard_count) = *parseShard(opts.shard);
-  opts.params.closed_form_ik = !opts.generic_ik;
+  search.motion.robot.closed_form_ik = !opts.generic_ik;
+  applySets(search, opts.sets, "--set");
   // Before hours of benchmarking, not after: the files it could not write.
   if (!opts.log.empty()) checkOutputPath(opts.log, "--log");
   if (!opts.summary.empty()) checkOutputPath(opts.summary, "--summary");
@@ -142,19 +145,13 @@ void addBench(CLI::App& app, int& status) {
                       ": a freshly generated problem per trial) and problem files (YAML: run as "
                       "they are)")
       ->required();
-  cmd->add_option("--trials", opts->params.trials, "runs per family or problem file")
-      ->capture_default_str()
-      ->check(inRange(1, kMaxTrials));
-  cmd->add_option("--timeout", opts->params.timeout, "search time limit per run (s)")
-      ->capture_default_str()
-      ->check(inRange(kMinTimeout, kMaxTimeout, " s"));
+  addParamOption(cmd, opts->params, "trials");
+  addParamOption(cmd, opts->params, "search.time_limit", "--timeout");
   cmd->add_option("--seed", opts->params.seed,
                   "trial t (from 0) uses seed + t for the generated problem and the planner")
       ->capture_default_str()
       ->check(CLI::Validator(seedError, "UINT"));
-  cmd->add_option("--threads", opts->params.threads, "threads sampling stable arrangements")
-      ->capture_default_str()
-      ->check(inRange(1, kMaxThreads));
+  addParamOption(cmd, opts->params, "search.sampler.threads", "--threads");
   cmd->add_flag("--uniform-orientations", opts->uniform_orientations, kUniformOrientationsHelp);
   cmd->add_flag("--no-motion-checks", opts->no_motion_checks,
                 "only the paper's ablation: search without TRANSIT/TRANSFER, plan the motions "
@@ -163,16 +160,16 @@ void addBench(CLI::App& app, int& status) {
                 "also the ablation on the same problems, for Table III");
   cmd->add_flag("--no-simplify", opts->no_simplify, "do not simplify solved plans (no Table II)");
   cmd->add_flag("--exact-checks", opts->exact_checks, kExactChecksHelp);
-  cmd->add_option("--objects", opts->params.objects,
-                  "numbers of cubes of the 'stacks' family, comma-separated: one column "
-                  "(stacks-N) each")
+  const ParamInfo objects = describeParam<BenchParams>("objects")->info;
+  cmd->add_option("--objects", opts->params.objects, std::string(objects.doc) + ", comma-separated")
       ->delimiter(',')
-      ->check(inRange(kMinStackObjects, kMaxStackObjects));
+      ->check(paramCheck(objects));
   cmd->add_option("--shard", opts->shard,
                   "I/N: run only the I-th of N disjoint slices of the trials (trial t when t mod "
                   "N = I - 1), with the seeds of the whole run; merge the logs with bench-merge")
       ->check(CLI::Validator(shardError, "I/N"));
   cmd->add_flag("--generic-ik", opts->generic_ik, kGenericIkHelp);
+  cmd->add_option("--set", opts->sets, kSetHelp);
   cmd->add_option("--log", opts->log,
                   "OMPL benchmark log to write (for ompl_benchmark_statistics / Planner Arena)");
   cmd->add_option("--summary", opts->summary, "Markdown summary to write (default: stdout)");

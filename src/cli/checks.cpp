@@ -7,9 +7,13 @@
 
 namespace sast::cli {
 
-CLI::Validator inRange(double lo, double hi, const std::string& unit) {
+namespace {
+
+/// A CLI11 check: empty when `text` is a number for which `why` says nothing.
+template <class Why>
+CLI::Validator numberCheck(Why why, const std::string& description) {
   return CLI::Validator(
-      [=](const std::string& text) -> std::string {
+      [why](const std::string& text) -> std::string {
         std::size_t used = 0;
         double v = 0;
         try {
@@ -18,9 +22,29 @@ CLI::Validator inRange(double lo, double hi, const std::string& unit) {
           used = 0;
         }
         if (used == 0 || used != text.size()) return "'" + printable(text) + "' is not a number";
-        return rangeError(v, lo, hi, unit);
+        return why(v);
       },
-      "[" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
+      description);
+}
+
+}  // namespace
+
+CLI::Validator inRange(double lo, double hi, const std::string& unit) {
+  return numberCheck([=](double v) { return rangeError(v, lo, hi, unit); },
+                     "[" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
+}
+
+CLI::Validator paramCheck(const ParamInfo& info) {
+  return numberCheck([info](double v) { return paramError(v, info); },
+                     "[" + formatNumber(info.range.lo) + ", " + formatNumber(info.range.hi) + "]" +
+                         (info.zero_allowed ? " or 0" : ""));
+}
+
+std::string flagName(const std::string& key) {
+  std::string flag = "--" + key;
+  for (char& c : flag)
+    if (c == '.' || c == '_') c = '-';
+  return flag;
 }
 
 }  // namespace sast::cli

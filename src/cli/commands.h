@@ -4,7 +4,12 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
 
+#include "sast/core/params.h"
 #include "sast/motion/trajectory.h"
 
 namespace sast::cli {
@@ -30,11 +35,54 @@ std::string seedError(const std::string& text);
 /// its message is rangeError()'s.
 CLI::Validator inRange(double lo, double hi, const std::string& unit = "");
 
-/// Valid ranges of the options of `sast plan` and `sast bench` (docs/formats.md).
-inline constexpr double kMinTimeout = 1e-3, kMaxTimeout = 1e6;  ///< s, --timeout
-inline constexpr int kMaxThreads = 64;                          ///< --threads, from 1
-inline constexpr int kMaxShards = 100000;                       ///< --shard I/N: N at most this
-inline constexpr int kMaxTrials = 100000;                       ///< --trials, from 1
+/// A CLI11 check that a number is valid for the parameter `info` describes (its range, or 0 where
+/// that is valid too); its message is paramError()'s.
+CLI::Validator paramCheck(const ParamInfo& info);
+
+/// "--" and `key` with '-' for '.' and '_' ("motion.transit_timeout": "--motion-transit-timeout").
+std::string flagName(const std::string& key);
+
+/// The option `flag` (empty: flagName(key)) of `cmd` that sets the number at dotted `key` of
+/// `params`, with the description's doc and unit as its help and its range as its check: every
+/// numeric option of a parameter comes from Described<S>.
+template <class S>
+CLI::Option* addParamOption(CLI::App* cmd, S& params, const std::string& key,
+                            const std::string& flag = "") {
+  CLI::Option* added = nullptr;
+  forEachParam(params, "", [&](const std::string& k, auto& v, const ParamInfo& info) {
+    using T = std::decay_t<decltype(v)>;
+    if (k != key) return;
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+      const std::string unit = info.unit[0] ? std::string(" (") + info.unit + ")" : "";
+      added = cmd->add_option(flag.empty() ? flagName(key) : flag, v, info.doc + unit)
+                  ->check(paramCheck(info))
+                  ->capture_default_str();
+    }
+  });
+  if (added == nullptr) throw std::logic_error("addParamOption: no number at " + key);
+  return added;
+}
+
+/// Every `--set KEY=VALUE` of `sets` applied, in order, to the parameter at KEY of `params`
+/// (setParam()); `context` names the option in errors.
+template <class S>
+void applySets(S& params, const std::vector<std::string>& sets, const std::string& context) {
+  for (const std::string& set : sets) {
+    const std::size_t eq = set.find('=');
+    if (eq == std::string::npos)
+      throw InputError(context + ": '" + printable(set) + "' is not KEY=VALUE");
+    setParam(params, set.substr(0, eq), set.substr(eq + 1), context);
+  }
+}
+
+/// Help of --set (plan and bench).
+inline constexpr const char* kSetHelp =
+    "KEY=VALUE: set any planner parameter by its plan-file key (motion.transit_timeout=2, "
+    "sampler.settle_time=0.5; `sast params` lists them); repeatable, applied after the other "
+    "options";
+
+/// Valid ranges of the options of `sast plan` and `sast bench` that are not parameters.
+inline constexpr int kMaxShards = 100000;  ///< --shard I/N: N at most this
 
 /// Help of --uniform-orientations, a flag of `sast plan` and `sast bench`.
 inline constexpr const char* kUniformOrientationsHelp =
@@ -71,6 +119,8 @@ void addBenchMerge(CLI::App& app, int& status);
 void addTimingOptions(CLI::App* cmd, TimingParams& params);
 /// `sast trajectory PROBLEM PLAN [-o FILE] [--format F] [--period S]`: exports the timed motion.
 void addTrajectory(CLI::App& app, int& status);
+/// `sast params`: the planner's parameters, their defaults, ranges and meanings.
+void addParams(CLI::App& app, int& status);
 /// `sast plan PROBLEM [-o PLAN] [--seed N] [--timeout S] [--threads T] [--no-simplify]
 /// [--no-motion-checks] [--html FILE]`: solves a problem with SAST.
 void addPlan(CLI::App& app, int& status);

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   addBench(app, status);
   addBenchMerge(app, status);
   addTrajectory(app, status);
+  addParams(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

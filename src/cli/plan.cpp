@@ -29,9 +29,9 @@ struct PlanOptions {
   std::string output;  ///< empty: no plan file
   std::string html;    ///< empty: no replay
   std::optional<std::uint64_t> seed;
-  double timeout = SastParams{}.time_limit;
-  int threads = SamplerParams{}.threads;
-  double simplify_time = SimplifyParams{}.time_limit;
+  SastParams search;
+  SimplifyParams simplify;        ///< its motion is the search's, but for --set simplify.motion.*
+  std::vector<std::string> sets;  ///< --set KEY=VALUE
   bool no_simplify = false;
   bool no_motion_checks = false;
   bool uniform_orientations = false;
@@ -70,6 +70,26 @@ nlohmann::json summaryJson(const PlanOptions& opts, const Problem& problem,
           {"profile", {{"time", times}, {"count", counts}}}};
 }
 
+/// The --set KEY=VALUE of `sets` applied: "simplify.K" to `simplify`, "timing.K" to `timing`
+/// (the plan file's keys), any other key to `search`. The simplification's motion planning is
+/// the search's, changed by the --set simplify.motion.* given.
+void applyPlanSets(const std::vector<std::string>& sets, SastParams& search,
+                   SimplifyParams& simplify, TimingParams& timing) {
+  std::vector<std::string> to_search, to_simplify, to_timing;
+  for (const std::string& set : sets) {
+    if (set.rfind("simplify.", 0) == 0)
+      to_simplify.push_back(set.substr(9));
+    else if (set.rfind("timing.", 0) == 0)
+      to_timing.push_back(set.substr(7));
+    else
+      to_search.push_back(set);
+  }
+  applySets(search, to_search, "--set");
+  simplify.motion = search.motion;
+  applySets(simplify, to_simplify, "--set simplify.");
+  applySets(timing, to_timing, "--set timing.");
+}
+
 int runPlan(const PlanOptions& opts) {
   if (!opts.html.empty() && !htmlViewAvailable()) {
     throw InputError(
@@ -77,15 +97,16 @@ int runPlan(const PlanOptions& opts) {
   }
   if (!opts.output.empty()) checkOutputPath(opts.output, "--output");
   if (!opts.html.empty()) checkOutputPath(opts.html, "--html");
-  const Problem problem = loadProblem(opts.problem);
-  SastParams params;
-  params.time_limit = opts.timeout;
-  params.sampler.threads = opts.threads;
+  SastParams params = opts.search;
   if (opts.uniform_orientations) params.sampler.orientation = SampleOrientation::Uniform;
   params.seed = opts.seed ? *opts.seed : std::random_device{}();
   params.motion_checks = !opts.no_motion_checks;
   if (opts.exact_checks) params.motion.collision_model = CollisionModel::Exact;
   params.motion.robot.closed_form_ik = !opts.generic_ik;
+  SimplifyParams simplify = opts.simplify;
+  TimingParams timing = opts.timing;
+  applyPlanSets(opts.sets, params, simplify, timing);
+  const Problem problem = loadProblem(opts.problem);
 
   Sast planner(problem, params);
   SastResult result;
@@ -103,9 +124,6 @@ int runPlan(const PlanOptions& opts) {
     // simplified.
     spdlog::info("profile: {}", profileSummary(result.profile));
     if (result.status == SastStatus::Solved && !opts.no_simplify) {
-      SimplifyParams simplify;
-      simplify.motion = params.motion;
-      simplify.time_limit = opts.simplify_time;
       simplified.emplace();
       result.plan = PlanSimplifier(problem, simplify)
                         .simplify(result.plan, params.seed, &*simplified, interrupt.flag());
@@ -118,8 +136,8 @@ int runPlan(const PlanOptions& opts) {
       fmt::format("{} nodes, {} stability checks, {} motion plans, seed {}", stats.nodes,
                   stats.stability_checks, stats.motion_plans, params.seed);
   if (result.status == SastStatus::Solved) {
-    result.plan.timing = timePlan(problem, result.plan, opts.timing);
-    recordParameters(result.plan, runParameters(opts.timing));
+    result.plan.timing = timePlan(problem, result.plan, timing);
+    recordParameters(result.plan, runParameters(timing));
     if (!opts.output.empty()) savePlan(result.plan, problem, opts.output);
     if (!opts.html.empty()) saveHtmlView(problem, &result.plan, opts.html);
   }
@@ -173,17 +191,10 @@ void addPlan(CLI::App& app, int& status) {
                   "random seed (default: drawn at random and reported); the same seed gives the "
                   "same search, with any number of threads")
       ->check(CLI::Validator(seedError, "UINT"));
-  cmd->add_option("--timeout", opts->timeout, "search time limit (s)")
-      ->check(inRange(kMinTimeout, kMaxTimeout, " s"))
-      ->capture_default_str();
-  cmd->add_option("--threads", opts->threads, "threads sampling stable arrangements")
-      ->check(inRange(1, kMaxThreads))
-      ->capture_default_str();
-  cmd->add_option("--simplify-time", opts->simplify_time,
-                  "simplification time limit (s): the shortest plan found by then is kept "
-                  "(Ctrl-C during simplification keeps it too); 0: until no move can go")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  addParamOption(cmd, opts->search, "time_limit", "--timeout");
+  addParamOption(cmd, opts->search, "sampler.threads", "--threads");
+  addParamOption(cmd, opts->simplify, "time_limit", "--simplify-time");
+  cmd->add_option("--set", opts->sets, kSetHelp)->allow_extra_args(false);
   cmd->add_flag("--no-simplify", opts->no_simplify,
                 "keep the plan as the search found it (default: remove redundant moves, the "
                 "paper's solution simplification)");

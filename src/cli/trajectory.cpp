@@ -25,19 +25,8 @@ struct TrajectoryOptions {
 }  // namespace
 
 void addTimingOptions(CLI::App* cmd, TimingParams& p) {
-  using P = TimingParams;
-  cmd->add_option("--velocity-scale", p.velocity_scale,
-                  "fraction of each joint's velocity limit the timed motions use")
-      ->check(inRange(P::kVelocityScale.lo, P::kVelocityScale.hi))
-      ->capture_default_str();
-  cmd->add_option("--acceleration-scale", p.acceleration_scale,
-                  "fraction of each joint's acceleration limit the timed motions use")
-      ->check(inRange(P::kAccelerationScale.lo, P::kAccelerationScale.hi))
-      ->capture_default_str();
-  cmd->add_option("--gripper-time", p.gripper_time,
-                  "s the gripper takes to close or open, the arm standing still")
-      ->check(inRange(P::kGripperTime.lo, P::kGripperTime.hi, " s"))
-      ->capture_default_str();
+  for (const char* key : {"velocity_scale", "acceleration_scale", "gripper_time"})
+    addParamOption(cmd, p, key);
 }
 
 void addTrajectory(CLI::App& app, int& status) {
@@ -52,12 +41,7 @@ void addTrajectory(CLI::App& app, int& status) {
   cmd->add_option("--format", opts->format, "ros-yaml, ros-json or csv")
       ->check(CLI::IsMember({"ros-yaml", "ros-json", "csv"}))
       ->capture_default_str();
-  cmd->add_option(
-         "--period", opts->params.period,
-         "s between samples (0, or at least 0.0001); 0: the timing's own points (exact at constant "
-         "acceleration between them)")
-      ->check(inRange(0, TrajectoryExportParams::kMaxPeriod, " s"))
-      ->capture_default_str();
+  addParamOption(cmd, opts->params, "period");
   addTimingOptions(cmd, opts->timing);
   cmd->callback([opts, &status] {
     if (!opts->output.empty()) checkOutputPath(opts->output, "--output");

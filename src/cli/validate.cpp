@@ -47,52 +47,10 @@ void addValidate(CLI::App& app, int& status) {
       "1 invalid (the first failure is printed), 2 malformed input");
   cmd->add_option("PROBLEM", opts->problem, "problem file (YAML)")->required();
   cmd->add_option("PLAN", opts->plan, "plan file (JSON)")->required();
-  const auto range = [](ValidateParams::Range r, const char* unit) {
-    return inRange(r.lo, r.hi, unit);
-  };
-  cmd->add_option("--pose-tolerance", p.pose_tolerance,
-                  "m and rad: poses that must agree (start, goal, objects a step leaves)")
-      ->capture_default_str()
-      ->check(range(ValidateParams::kPoseTolerance, " (m and rad)"));
-  cmd->add_option("--tcp-tolerance", p.tcp_tolerance,
-                  "m and rad: pick/place TCP vs object pose * grasp")
-      ->capture_default_str()
-      ->check(range(ValidateParams::kTcpTolerance, " (m and rad)"));
-  cmd->add_option("--joint-tolerance", p.joint_tolerance,
-                  "rad: joint limit widening; gap allowed where consecutive paths meet")
-      ->capture_default_str()
-      ->check(range(ValidateParams::kJointTolerance, " rad"));
-  cmd->add_option("--max-joint-step", p.max_joint_step,
-                  "rad: largest change of a joint between consecutive waypoints")
-      ->capture_default_str()
-      ->check(range(ValidateParams::kMaxJointStep, " rad"));
-  cmd->add_option("--resolution", p.resolution,
-                  "rad: largest change of a joint between collision-checked configurations")
-      ->capture_default_str()
-      ->check(range(ValidateParams::kResolution, " rad"));
-  cmd->add_option("--contact-tolerance", p.contact_tolerance,
-                  "m: penetration of an object that is contact, not collision")
-      ->capture_default_str()
-      ->check(range(ValidateParams::kContactTolerance, " m"));
-  cmd->add_option("--held-tolerance", p.held_tolerance,
-                  "m: how deep the held object may sink into another body along a transfer")
-      ->capture_default_str()
-      ->check(range(ValidateParams::kHeldTolerance, " m"));
-  cmd->add_option("--timing-tolerance", p.timing_tolerance,
-                  "rad and rad/s: how closely a timed plan's points follow its paths and each "
-                  "other")
-      ->capture_default_str()
-      ->check(range(ValidateParams::kTimingTolerance, " (rad and rad/s)"));
+  for (const ParamHelp& h : paramHelp(p))
+    if (h.kind == "real") addParamOption(cmd, p, h.key);
   cmd->add_flag("--no-execute", opts->no_execute, "skip the replay in the physics simulator");
   cmd->add_flag("--json", opts->json, kJsonHelp);
-  cmd->add_option("--execution-speed", p.execution_speed,
-                  "rad/s: speed of the fastest joint in the replay")
-      ->capture_default_str()
-      ->check(range(ValidateParams::kExecutionSpeed, " rad/s"));
-  cmd->add_option("--execution-tolerance", p.execution_tolerance,
-                  "m: how far an object not held may move in the replay")
-      ->capture_default_str()
-      ->check(range(ValidateParams::kExecutionTolerance, " m"));
   cmd->callback([opts, &status] {
     const Problem problem = loadProblem(opts->problem);
     const Plan plan = loadPlan(opts->plan, problem);

@@ -153,14 +153,14 @@ TEST(TimePath, RandomPandaPathsStayWithinTheLimitsAndOnThePath) {
 TEST(TimingParams, OutOfRangeIsAnInputError) {
   TimingParams p;
   p.velocity_scale = 0;
-  EXPECT_THROW(checkTimingParams(p), InputError);
+  EXPECT_THROW(checkParams(p, "timing"), InputError);
   p = {};
   p.acceleration_scale = 1.5;
-  EXPECT_THROW(checkTimingParams(p), InputError);
+  EXPECT_THROW(checkParams(p, "timing"), InputError);
   p = {};
   p.gripper_time = -1;
-  EXPECT_THROW(checkTimingParams(p), InputError);
-  EXPECT_NO_THROW(checkTimingParams({}));
+  EXPECT_THROW(checkParams(p, "timing"), InputError);
+  EXPECT_NO_THROW(checkParams(TimingParams{}, "timing"));
 }
 
 }  // namespace

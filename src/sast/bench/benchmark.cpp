@@ -77,17 +77,10 @@ std::string failureCategory(const std::string& reason) {
 Benchmark::Benchmark(const std::vector<std::string>& inputs, BenchParams params)
     : params_(std::move(params)) {
   if (inputs.empty()) throw InputError("bench: no family or problem file given");
-  if (params_.trials < 1) throw InputError("bench: --trials: must be at least 1");
-  if (!(params_.timeout > 0)) throw InputError("bench: --timeout: must be positive");
-  if (params_.threads < 1) throw InputError("bench: --threads: must be at least 1");
-  if (params_.shard_count < 1 || params_.shard_index < 1 ||
-      params_.shard_index > params_.shard_count)
+  checkParams(params_, "bench");
+  if (params_.shard_index > params_.shard_count)
     throw InputError(fmt::format("bench: --shard: {}/{}: must be I/N with 1 <= I <= N",
                                  params_.shard_index, params_.shard_count));
-  for (const int n : params_.objects)
-    if (n < kMinStackObjects || n > kMaxStackObjects)
-      throw InputError(fmt::format("bench: --objects: {} is outside the valid range [{}, {}]", n,
-                                   kMinStackObjects, kMaxStackObjects));
   const std::vector<std::string>& families = problemFamilies();
   const auto add = [&](const std::string& given, Input input) {
     for (const Input& other : inputs_) {
@@ -127,23 +120,24 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
   e.machine = thisMachine();
   e.start = std::chrono::system_clock::now();
   e.seed = params_.seed;
-  e.timeout = params_.timeout;
+  const SastParams& search = params_.search;
+  e.timeout = search.time_limit;
   e.trials = params_.trials;
-  e.threads = params_.threads;
+  e.threads = search.sampler.threads;
   e.parameters = {
-      {"threads INTEGER", std::to_string(params_.threads)},
+      {"threads INTEGER", std::to_string(search.sampler.threads)},
       {"simplify BOOLEAN", boolean(params_.simplify)},
-      {"uniform orientations BOOLEAN", boolean(params_.orientation == SampleOrientation::Uniform)},
+      {"uniform orientations BOOLEAN",
+       boolean(search.sampler.orientation == SampleOrientation::Uniform)},
       {"first seed INTEGER", std::to_string(params_.seed)},
-      {"exact checks BOOLEAN", boolean(params_.collision_model == CollisionModel::Exact)},
-      {"generic ik BOOLEAN", boolean(!params_.closed_form_ik)}};
+      {"exact checks BOOLEAN", boolean(search.motion.collision_model == CollisionModel::Exact)},
+      {"generic ik BOOLEAN", boolean(!search.motion.robot.closed_form_ik)}};
   e.shard_index = params_.shard_index;
   e.shard_count = params_.shard_count;
 
   std::vector<bool> variants;  // motion checks
-  if (params_.motion_checks) variants.push_back(true);
-  if (!params_.motion_checks || params_.ablation) variants.push_back(false);
-  const SastParams defaults;
+  if (search.motion_checks) variants.push_back(true);
+  if (!search.motion_checks || params_.ablation) variants.push_back(false);
   std::string name;
   for (const Input& in : inputs_) {
     name += (name.empty() ? "" : "+") + in.column;
@@ -154,14 +148,15 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
       p.motion_checks = checks;
       p.settings = {
           {"motion_checks", boolean(checks)},
-          {"move_attempts", std::to_string(defaults.move_attempts)},
-          {"transit_timeout", fmt::format("{}", defaults.motion.transit_timeout)},
-          {"transfer_timeout", fmt::format("{}", defaults.motion.transfer_timeout)},
-          {"threads", std::to_string(params_.threads)},
+          {"move_attempts", std::to_string(search.move_attempts)},
+          {"transit_timeout", fmt::format("{}", search.motion.transit_timeout)},
+          {"transfer_timeout", fmt::format("{}", search.motion.transfer_timeout)},
+          {"threads", std::to_string(search.sampler.threads)},
           {"simplify", boolean(params_.simplify)},
-          {"uniform_orientations", boolean(params_.orientation == SampleOrientation::Uniform)},
-          {"exact_checks", boolean(params_.collision_model == CollisionModel::Exact)},
-          {"generic_ik", boolean(!params_.closed_form_ik)}};
+          {"uniform_orientations",
+           boolean(search.sampler.orientation == SampleOrientation::Uniform)},
+          {"exact_checks", boolean(search.motion.collision_model == CollisionModel::Exact)},
+          {"generic_ik", boolean(!search.motion.robot.closed_form_ik)}};
       e.planners.push_back(std::move(p));
     }
   }
@@ -170,7 +165,7 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
   e.setup = fmt::format(
       "sast bench {}: {} trial(s) per input (trial t: problem and planner seed {} + t), "
       "timeout {} s, {} sampler thread(s), {}{}\n",
-      name, params_.trials, params_.seed, params_.timeout, params_.threads,
+      name, params_.trials, params_.seed, search.time_limit, search.sampler.threads,
       params_.simplify ? "simplified plans" : "plans not simplified",
       variants.size() == 2 ? ", with and without motion checks"
                            : (variants[0] ? ", with motion checks" : ", without motion checks"));
@@ -197,14 +192,9 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
         status.elapsed = 0;
         if (progress) progress(status);
 
-        SastParams params;
-        params.time_limit = params_.timeout;
-        params.sampler.threads = params_.threads;
-        params.sampler.orientation = params_.orientation;
+        SastParams params = search;
         params.seed = seed;
         params.motion_checks = checks;
-        params.motion.collision_model = params_.collision_model;
-        params.motion.robot.closed_form_ik = params_.closed_form_ik;
         Sast sast(problem, params);
         const ompl::machine::MemUsage_t memory_before = ompl::machine::getProcessMemoryUsage();
         SastResult result = sast.solve(interrupt, [&](const SastProgress& s) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The paper's experiments: SAST run repeatedly on generated problems of its families or on
-// problem files, with and without motion checks, recorded as a BenchExperiment (io/bench_log.h).
+// problem files, with and without motion checks, recorded as a BenchExperiment (bench/bench_log.h).
 #pragma once
 
 #include <atomic>
@@ -11,39 +11,57 @@
 #include <vector>
 
 #include "sast/bench/bench_log.h"
+#include "sast/core/params.h"
 #include "sast/core/problem.h"
-#include "sast/motion/motion_planner.h"
-#include "sast/planner/sampler.h"
+#include "sast/planner/sast.h"
+#include "sast/problems/generators.h"
 
 namespace sast {
 
-/// Parameters of `sast bench` (one field per flag).
+/// Parameters of `sast bench`; each field is described (unit, range, meaning) once, in
+/// Described<BenchParams> below.
 struct BenchParams {
-  int trials = 50;         ///< --trials: runs per family or problem file (the paper: 50)
-  double timeout = 300;    ///< --timeout: s of search per run (the paper: 300)
-  std::uint64_t seed = 1;  ///< --seed: trial t (0-based) uses problem and planner seed `seed + t`
-  int threads = SamplerParams{}.threads;  ///< --threads: sampler threads of each run
-  bool motion_checks = true;              ///< false (--no-motion-checks): only the ablation variant
-  /// --ablation: also the ablation variant on the same problems (with motion_checks; without,
-  /// the ablation is all that runs anyway).
+  int trials = 50;
+  std::uint64_t seed = 1;
   bool ablation = false;
-  bool simplify = true;  ///< false (--no-simplify): leave solved plans as found
-  /// --uniform-orientations: SampleOrientation::Uniform (the paper's) instead of the default
-  SampleOrientation orientation = SamplerParams{}.orientation;
-  /// --objects: the numbers of cubes of the "stacks" family, one column ("stacks-N") each
-  /// (empty: its default, 6); only "stacks" takes a number
+  bool simplify = true;
   std::vector<int> objects;
-  /// --shard I/N: only the trials t (from 0) with t % shard_count == shard_index - 1, with the
-  /// seeds of the whole benchmark, so that N shards run on N machines are the whole benchmark
-  /// (merged by `sast bench-merge`); 1/1: every trial
   int shard_index = 1;
   int shard_count = 1;
-  /// --exact-checks: CollisionModel::Exact (the robot's own shapes through FCL) instead of the
-  /// capsule model in the motion planner's state checks
-  CollisionModel collision_model = MotionParams{}.collision_model;
-  /// false (--generic-ik): URDF arms with the Panda's chain use the generic IK, not the closed
-  /// form (RobotParams::closed_form_ik; the built-in Panda keeps its closed form)
-  bool closed_form_ik = RobotParams{}.closed_form_ik;
+  SastParams search;
+};
+
+template <>
+struct Described<BenchParams> {
+  static constexpr const char* name = "BenchParams";
+  template <class V>
+  static void fields(V& v) {
+    using P = BenchParams;
+    v(&P::trials,
+      ParamInfo("trials", "", 1, 100000, "runs per family or problem file (the paper: 50)"));
+    v(&P::seed, ParamInfo("seed", "", 0, 1.8446744073709552e19,
+                          "trial t (from 0) uses problem and planner seed seed + t"));
+    // Without motion checks (search.motion_checks false) the ablation is all that runs anyway.
+    v(&P::ablation, ParamInfo("ablation",
+                              "also the ablation variant (Table III), on the same "
+                              "problems (`--ablation`)"));
+    v(&P::simplify, ParamInfo("simplify", "simplify solved plans (`--no-simplify`: false)"));
+    // Only "stacks" takes a number; empty: its default, 6.
+    v(&P::objects, ParamInfo("objects", "", kMinStackObjects, kMaxStackObjects,
+                             "the numbers of cubes of the stacks family, one column (stacks-N) "
+                             "each (`--objects`)"));
+    // So that N shards run on N machines are the whole benchmark, merged by `sast bench-merge`.
+    v(&P::shard_index,
+      ParamInfo("shard_index", "", 1, 100000,
+                "`--shard I/N`: only the trials t with t % N == I - 1, with the seeds of the "
+                "whole benchmark"));
+    v(&P::shard_count,
+      ParamInfo("shard_count", "", 1, 100000, "`--shard I/N`: N (1/1: every trial)"));
+    // Its time_limit is each run's (`--timeout`), its sampler.threads `--threads`; its seed is
+    // replaced by each trial's and its motion_checks false runs only the ablation
+    // (`--no-motion-checks`).
+    v(&P::search, ParamInfo("search", "the planner's parameters of every run (SastParams)"));
+  }
 };
 
 /// Where a benchmark is.

@@ -66,9 +66,7 @@ std::string messageYaml(const Json& message) {
 TimedPath planTrajectory(const Plan& plan, const TrajectoryExportParams& params) {
   if (plan.timing.empty())
     throw InputError("plan '" + printable(plan.problem) + "': has no timing to export");
-  if (params.period != 0)
-    requireInRange(params.period, TrajectoryExportParams::kMinPeriod,
-                   TrajectoryExportParams::kMaxPeriod, "period", " s");
+  checkParams(params, "trajectory export");
   TimedPath all;
   for (const StepTiming& s : plan.timing)
     for (const TimedPath* path : {&s.transit, &s.transfer})

@@ -4,24 +4,36 @@
 // export").
 #pragma once
 
+#include <cstddef>
 #include <string>
 
+#include "sast/core/params.h"
 #include "sast/core/plan.h"
 #include "sast/core/trajectory.h"
 
 namespace sast {
 
-/// How a plan's trajectory is exported.
+/// How a plan's trajectory is exported; described (unit, range, meaning) once, in
+/// Described<TrajectoryExportParams> below.
 struct TrajectoryExportParams {
-  /// s: 0 writes the timing's own points (the motion is exact from each point at its constant
-  /// acceleration, and under cubic interpolation of positions and velocities); above 0 samples
-  /// the motion every `period` seconds (and at its end), for controllers that want a fixed rate.
   double period = 0;
 
-  static constexpr double kMinPeriod = 1e-4;  ///< s, valid range of a non-zero period
-  static constexpr double kMaxPeriod = 10.0;  ///< s
   /// The most points an export may have: a plan that needs more at `period` is an InputError.
   static constexpr std::size_t kMaxPoints = 10000000;
+};
+
+template <>
+struct Described<TrajectoryExportParams> {
+  static constexpr const char* name = "TrajectoryExportParams";
+  template <class V>
+  static void fields(V& v) {
+    // 0: the motion is exact from each point at its constant acceleration, and under cubic
+    // interpolation of positions and velocities; above 0 for controllers that want a fixed rate.
+    v(&TrajectoryExportParams::period,
+      ParamInfo("period", "s", 1e-4, 10,
+                "time between samples of the motion (and its end); 0: the timing's own points")
+          .orZero());
+  }
 };
 
 /// The whole plan as one trajectory: every motion's points in order (a repeated point at the

@@ -196,16 +196,10 @@ struct MotionPlanner::Impl {
 
   Impl(const Problem& p, MotionParams mp, std::uint64_t seed)
       : problem(p),
-        params(mp),
+        params((checkParams(mp, "motion parameters"), mp)),  // before anything uses them
         robot(p.robot(), params.robot),
         scene(problem, robot, params.held_tolerance, params.collision_model),
         kinematics(robot) {
-    const double c = params.transfer_clearance;
-    const ValueRange range = MotionParams::kTransferClearance;
-    if (c != 0 && !(c >= range.lo && c <= range.hi))
-      throw InputError("motion parameters: transfer_clearance " + std::to_string(c) +
-                       " m is neither 0 nor within [" + std::to_string(range.lo) + ", " +
-                       std::to_string(range.hi) + "] m");
     routeOmplMessages();
     const auto dof = static_cast<unsigned>(robot.dof());
     auto space = std::make_shared<ob::RealVectorStateSpace>(dof);

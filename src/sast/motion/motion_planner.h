@@ -8,10 +8,12 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sast/core/joints.h"
 #include "sast/core/limits.h"
+#include "sast/core/params.h"
 #include "sast/core/pose.h"
 #include "sast/core/problem.h"
 #include "sast/motion/collision_scene.h"
@@ -26,46 +28,93 @@ struct GraspConfs {
   JointVector place;  ///< grasps the object at its target pose
 };
 
-/// Parameters of the motion planner (docs/motion.md).
+/// Parameters of the motion planner (docs/motion.md). Each field is described (unit, range,
+/// meaning) once, in Described<MotionParams> below.
 struct MotionParams {
-  double transit_timeout = 1.0;   ///< s of RRTConnect per TRANSIT query
-  double transfer_timeout = 1.0;  ///< s of RRTConnect per TRANSFER query
-  /// rad: largest change of any joint between two states checked along a motion.
+  double transit_timeout = 1.0;
+  double transfer_timeout = 1.0;
   double resolution = 0.01;
-  /// rad: largest change of any joint between two consecutive returned waypoints.
   double waypoint_step = 0.1;
-  /// m: how deep the held object may sink vertically into the body below it (resting contact
-  /// with its support) along TRANSFER's lift and descent; its sides get no allowance.
   double held_tolerance = 0.002;
-  /// m: in the free parts of TRANSFER (between the lift and the descent) and of TRANSIT (between
-  /// the retreat and the approach) the hand and the held object stay at least this far from
-  /// every other object at every checked state, and the states are checked close enough that no
-  /// point of them moves more than this from one to the next, so that at least half of it is
-  /// kept everywhere (docs/motion.md); 0: neither (they may graze). TRANSFER's needs
-  /// lift_distance > 0 (without a lift the whole TRANSFER touches its supports), TRANSIT's
-  /// approach_distance > 0 (without an approach the fingers reach the object in the free part).
   double transfer_clearance = 0.004;
-  /// transfer_clearance's valid values besides 0 (m; below, the checks would not end).
-  static constexpr ValueRange kTransferClearance{1e-4, 0.1};
-  /// m: TRANSIT's straight approach to a grasp configuration and straight retreat from one,
-  /// along the TCP's approach axis (z); 0: none.
   double approach_distance = 0.06;
-  /// m: TRANSFER's straight lift from the pick and descent onto the place, along world +z for
-  /// every grasp (a side grasp too: the object leaves its support without sliding); 0: none.
   double lift_distance = 0.06;
-  /// m: TCP travel between consecutive waypoints (IK solutions) of a straight segment.
   double straight_step = 0.005;
-  /// m and rad: largest deviation of the TCP from the line and from the segment's fixed
-  /// orientation, at the waypoints of a straight segment and midway between them.
   double straight_tolerance = 0.001;
-  int grasp_attempts =
-      20;                ///< grasps tried by sampleGraspConfs (best ranked first) before giving up
-  int ik_solutions = 8;  ///< IK solutions asked for per object pose
-  /// The robot's IK and grasp tuning (the generic IK of URDF arms, the Panda's q7 samples).
+  int grasp_attempts = 20;
+  int ik_solutions = 8;
   RobotParams robot;
-  bool shortcut = true;  ///< shortcut RRTConnect's path (OMPL PathSimplifier)
-  /// The state checks' geometry: the conservative capsule model (fast) or the exact shapes.
+  bool shortcut = true;
   CollisionModel collision_model = CollisionModel::Capsules;
+};
+
+template <>
+struct ParamChoices<CollisionModel> {
+  static constexpr std::pair<CollisionModel, const char*> values[] = {
+      {CollisionModel::Capsules, "capsules"}, {CollisionModel::Exact, "exact"}};
+};
+
+template <>
+struct Described<MotionParams> {
+  static constexpr const char* name = "MotionParams";
+  template <class V>
+  static void fields(V& v) {
+    using P = MotionParams;
+    v(&P::transit_timeout,
+      ParamInfo("transit_timeout", "s", 0, 3600, "RRTConnect's time per TRANSIT query"));
+    v(&P::transfer_timeout,
+      ParamInfo("transfer_timeout", "s", 0, 3600, "RRTConnect's time per TRANSFER query"));
+    v(&P::resolution, ParamInfo("resolution", "rad", 1e-4, 1,
+                                "largest change of any joint between two states checked along a "
+                                "motion"));
+    v(&P::waypoint_step, ParamInfo("waypoint_step", "rad", 1e-3, 10,
+                                   "largest change of any joint between two consecutive "
+                                   "returned waypoints"));
+    // Resting contact with its support; the object's sides get no allowance.
+    v(&P::held_tolerance,
+      ParamInfo("held_tolerance", "m", 0, 0.05,
+                "how deep the held object may sink vertically into the body below it along "
+                "TRANSFER's lift and descent"));
+    // In the free parts of TRANSFER (between the lift and the descent) and of TRANSIT (between
+    // the retreat and the approach) the hand and the held object stay at least this far from
+    // every other object at every checked state, and the states are checked close enough that no
+    // point of them moves more than this from one to the next, so that at least half of it is
+    // kept everywhere (docs/motion.md). TRANSFER's needs lift_distance > 0 (without a lift the
+    // whole TRANSFER touches its supports), TRANSIT's approach_distance > 0 (without an approach
+    // the fingers reach the object in the free part). Below 1e-4 m the checks would not end.
+    v(&P::transfer_clearance,
+      ParamInfo("transfer_clearance", "m", 1e-4, 0.1,
+                "distance the hand and the held object keep from the other objects in the free "
+                "parts of TRANSIT and TRANSFER; 0: none (they may graze)")
+          .orZero());
+    v(&P::approach_distance,
+      ParamInfo("approach_distance", "m", 0, 0.5,
+                "TRANSIT's straight approach to and retreat from a grasp, along the TCP's "
+                "approach axis (z); 0: none"));
+    // Along world +z for every grasp (a side grasp too: the object leaves its support without
+    // sliding).
+    v(&P::lift_distance, ParamInfo("lift_distance", "m", 0, 0.5,
+                                   "TRANSFER's straight lift from the pick and descent onto the "
+                                   "place; 0: none"));
+    v(&P::straight_step, ParamInfo("straight_step", "m", 1e-4, 0.1,
+                                   "TCP travel between consecutive waypoints (IK solutions) of a "
+                                   "straight segment"));
+    v(&P::straight_tolerance,
+      ParamInfo("straight_tolerance", "m and rad", 1e-6, 0.1,
+                "largest deviation of the TCP from a straight segment's line and orientation, "
+                "at its waypoints and midway between them"));
+    v(&P::grasp_attempts,
+      ParamInfo("grasp_attempts", "", 1, 10000,
+                "grasps tried by SampleGraspConfs (best ranked first) before giving up"));
+    v(&P::ik_solutions,
+      ParamInfo("ik_solutions", "", 1, 1000, "IK solutions asked for per object pose"));
+    v(&P::robot, ParamInfo("robot", "the robot's IK and grasp tuning (RobotParams)"));
+    v(&P::shortcut, ParamInfo("shortcut", "shortcut RRTConnect's paths (OMPL's PathSimplifier)"));
+    v(&P::collision_model,
+      ParamInfo("collision_model",
+                "the state checks' geometry: the conservative capsule model (fast) or the exact "
+                "shapes (`--exact-checks`)"));
+  }
 };
 
 /// Why a query gave no result.
@@ -101,8 +150,8 @@ struct MotionFailure {
 /// the query with MotionStatus::Stopped, besides the query's own timeout.
 class MotionPlanner {
  public:
-  /// Builds the robot (throws InputError for a bad robot or a transfer_clearance that is neither
-  /// 0 nor within kTransferClearance) and the collision scene. `seed` seeds
+  /// Builds the robot and the collision scene (throws InputError for a bad robot or a parameter
+  /// outside its range, Described<MotionParams>). `seed` seeds
   /// every random generator OMPL uses here (RRTConnect's sampler, the shortcutting): the same
   /// seed and the same queries give the same paths, whatever else the process planned before.
   explicit MotionPlanner(const Problem& problem, MotionParams params = {}, std::uint64_t seed = 1);

@@ -72,14 +72,6 @@ std::size_t runEnd(const JointPath& path, std::size_t i, const JointVector& dire
 
 }  // namespace
 
-void checkTimingParams(const TimingParams& p) {
-  using P = TimingParams;
-  requireInRange(p.velocity_scale, P::kVelocityScale.lo, P::kVelocityScale.hi, "velocity_scale");
-  requireInRange(p.acceleration_scale, P::kAccelerationScale.lo, P::kAccelerationScale.hi,
-                 "acceleration_scale");
-  requireInRange(p.gripper_time, P::kGripperTime.lo, P::kGripperTime.hi, "gripper_time", " s");
-}
-
 TimedPath timePath(const JointPath& path, const JointVector& max_velocity,
                    const JointVector& max_acceleration, double start_time) {
   TimedPath points{restPoint(path.front(), start_time)};
@@ -137,7 +129,7 @@ TimedPath timePath(const JointPath& path, const JointVector& max_velocity,
 
 std::vector<StepTiming> timePlan(const Problem& problem, const Robot& robot, const Plan& plan,
                                  const TimingParams& params) {
-  checkTimingParams(params);
+  checkParams(params, "timing parameters");
   const JointVector v = robot.velocityLimits() * params.velocity_scale;
   const JointVector a = robot.accelerationLimits() * params.acceleration_scale;
   std::vector<StepTiming> timing;
@@ -170,7 +162,7 @@ std::vector<StepTiming> timePlan(const Problem& problem, const Robot& robot, con
 
 std::vector<StepTiming> timePlan(const Problem& problem, const Plan& plan,
                                  const TimingParams& params) {
-  checkTimingParams(params);
+  checkParams(params, "timing parameters");
   return timePlan(problem, Robot(problem.robot()), plan, params);
 }
 

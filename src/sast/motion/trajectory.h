@@ -3,7 +3,7 @@
 // limits (docs/motion.md, "Timing").
 #pragma once
 
-#include "sast/core/limits.h"
+#include "sast/core/params.h"
 #include "sast/core/plan.h"
 #include "sast/core/problem.h"
 #include "sast/core/trajectory.h"
@@ -12,24 +12,32 @@
 namespace sast {
 
 /// How timePlan() times a plan; each field maps to a `sast plan` / `sast trajectory` flag and a
-/// Python keyword.
+/// Python keyword, and is described (unit, range, meaning) once, in Described<TimingParams>.
 struct TimingParams {
-  /// Fraction of each joint's velocity limit (Robot::velocityLimits()) the motions may use.
   double velocity_scale = 1.0;
-  /// Fraction of each joint's acceleration limit (Robot::accelerationLimits()).
   double acceleration_scale = 1.0;
-  /// s: how long the gripper takes to close on the object after TRANSIT and to open after
-  /// TRANSFER, the arm standing still.
   double gripper_time = 0.5;
-
-  /// Valid ranges (docs/formats.md), enforced by timePlan() and the flags.
-  static constexpr ValueRange kVelocityScale{1e-3, 1.0};
-  static constexpr ValueRange kAccelerationScale{1e-3, 1.0};
-  static constexpr ValueRange kGripperTime{0.0, 60.0};
 };
 
-/// Throws InputError naming the first value of `params` outside its TimingParams range.
-void checkTimingParams(const TimingParams& params);
+template <>
+struct Described<TimingParams> {
+  static constexpr const char* name = "TimingParams";
+  template <class V>
+  static void fields(V& v) {
+    using P = TimingParams;
+    v(&P::velocity_scale,
+      ParamInfo("velocity_scale", "", 1e-3, 1,
+                "fraction of each joint's velocity limit (Robot::velocityLimits()) the motions "
+                "may use"));
+    v(&P::acceleration_scale,
+      ParamInfo("acceleration_scale", "", 1e-3, 1,
+                "fraction of each joint's acceleration limit (Robot::accelerationLimits())"));
+    // The arm stands still meanwhile.
+    v(&P::gripper_time, ParamInfo("gripper_time", "s", 0, 60,
+                                  "how long the gripper takes to close on the object after "
+                                  "TRANSIT and to open after TRANSFER"));
+  }
+};
 
 /// The time-optimal motion along exactly `path` (its straight segments, as planned and
 /// validated) starting at rest at `start_time` and ending at rest, for per-joint limits

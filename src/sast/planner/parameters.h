@@ -11,10 +11,11 @@
 
 namespace sast {
 
-/// Every field of `search` by dotted key as the structs nest, the keys being the fields' (and
-/// Python keywords') names: "time_limit", "motion.resolution", "sampler.threads", ...; not the
-/// seed, which is the plan's own `seed`. Flags as true/false, integers as integers, real
-/// numbers as real numbers, enumerations by name ("resting", "capsules").
+/// Every field of `search` by dotted key as the structs nest (recordParams(), Described<S>), the
+/// keys being the fields' (and Python keywords') names: "time_limit", "motion.resolution",
+/// "sampler.threads", ...; not the seed, which is the plan's own `seed`. Flags as true/false,
+/// integers as integers, real numbers as real numbers, enumerations by name ("resting",
+/// "capsules").
 RunParameters runParameters(const SastParams& search);
 
 /// Every field of `simplify` under "simplify." ("simplify.attempts", "simplify.motion.resolution").

@@ -15,8 +15,10 @@
 #include <optional>
 #include <random>
 #include <thread>
+#include <utility>
 #include <vector>
 
+#include "sast/core/params.h"
 #include "sast/core/pose.h"
 #include "sast/core/problem.h"
 #include "sast/sim/simulator.h"
@@ -35,18 +37,52 @@ enum class SampleOrientation {
   Resting,
 };
 
-/// Parameters of SampleArrangement.
+/// Parameters of SampleArrangement. Each field is described (unit, range, meaning) once, in
+/// Described<SamplerParams> below.
 struct SamplerParams {
-  int threads = 1;  ///< sampling threads, each with its own Simulator
-  SampleOrientation orientation = SampleOrientation::Resting;  ///< object orientations drawn
-  double reference_share = 0.5;  ///< Resting: share of start/goal orientations, in [0, 1]
-  double uniform_share = 0.05;   ///< Resting: share of uniform orientations, in [0, 1]
-  double settle_time = 1.0;      ///< s, simulated time allowed for a sample to come to rest
-  int pose_attempts = 1000;      ///< pose redraws allowed to remove intersections, then restart
-  std::size_t queue_size = 4;    ///< samples kept ready per thread
-  /// The caller of ArrangementSampler::next() (the search) runs rounds itself while it waits for
-  /// a sample instead of idling; the samples are the same, only sooner.
+  int threads = 1;
+  SampleOrientation orientation = SampleOrientation::Resting;
+  double reference_share = 0.5;
+  double uniform_share = 0.05;
+  double settle_time = 1.0;
+  int pose_attempts = 1000;
+  std::size_t queue_size = 4;
   bool search_samples = true;
+};
+
+template <>
+struct ParamChoices<SampleOrientation> {
+  static constexpr std::pair<SampleOrientation, const char*> values[] = {
+      {SampleOrientation::Uniform, "uniform"}, {SampleOrientation::Resting, "resting"}};
+};
+
+template <>
+struct Described<SamplerParams> {
+  static constexpr const char* name = "SamplerParams";
+  template <class V>
+  static void fields(V& v) {
+    using P = SamplerParams;
+    v(&P::threads,
+      ParamInfo("threads", "", 1, 64, "sampling threads, each with its own Simulator"));
+    v(&P::orientation,
+      ParamInfo("orientation",
+                "object orientations drawn: resting poses, or uniform over SO(3) as in the paper "
+                "(`--uniform-orientations`)"));
+    v(&P::reference_share,
+      ParamInfo("reference_share", "", 0, 1, "resting: share of start or goal orientations"));
+    v(&P::uniform_share,
+      ParamInfo("uniform_share", "", 0, 1, "resting: share of uniform orientations"));
+    v(&P::settle_time, ParamInfo("settle_time", "s", 1e-3, limits::kMaxSettleTime,
+                                 "simulated time allowed for a sample to come to rest"));
+    v(&P::pose_attempts,
+      ParamInfo("pose_attempts", "", 1, 1e7,
+                "pose redraws allowed to remove intersections before a round restarts"));
+    v(&P::queue_size, ParamInfo("queue_size", "", 1, 1000, "samples kept ready per thread"));
+    // The samples are the same, only sooner.
+    v(&P::search_samples,
+      ParamInfo("search_samples",
+                "the search runs sampling rounds itself while it waits for a sample"));
+  }
 };
 
 /// A generator for random stream `stream` of a run seeded with `seed`: distinct streams are

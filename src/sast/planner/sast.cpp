@@ -82,7 +82,7 @@ std::vector<std::pair<std::string, std::size_t>> profileCounts(const SastProfile
 Sast::Sast(const Problem& problem, SastParams params)
     : problem_(problem),
       symmetries_(problem.symmetries()),
-      params_(std::move(params)),
+      params_((checkParams(params, "search parameters"), std::move(params))),
       sim_(problem_),
       motion_(problem_, params_.motion, params_.seed),
       rng_(makeRng(params_.seed, 0)) {}

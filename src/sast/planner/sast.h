@@ -25,18 +25,42 @@
 namespace sast {
 
 /// Parameters of a SAST run. Stable() itself (settle time, displacement tolerance, time step,
-/// friction) is the problem's `physics:` block, so that `sast validate` judges plans alike.
+/// friction) is the problem's `physics:` block, so that `sast validate` judges plans alike. Each
+/// field is described (unit, range, meaning) once, in Described<SastParams> below.
 struct SastParams {
-  double time_limit = 300.0;  ///< s, the search stops then (the paper's limit)
-  MotionParams motion;        ///< TRANSIT / TRANSFER timeouts and motion-planner settings
-  SamplerParams sampler;      ///< SampleArrangement: threads, settle time, pose redraws
-  std::uint64_t seed = 1;     ///< every random generator of the run derives from it
-  /// false: the paper's ablation (Table III): the search plans no TRANSIT / TRANSFER (grasp
-  /// configurations are still sampled); the motions of the found plan are planned afterwards.
+  double time_limit = 300.0;
+  MotionParams motion;
+  SamplerParams sampler;
+  std::uint64_t seed = 1;
   bool motion_checks = true;
-  /// SampleGraspConfs + motion-planning rounds per object move in Extend before it gives up on
-  /// the object (the paper: 1).
   int move_attempts = 1;
+};
+
+template <>
+struct Described<SastParams> {
+  static constexpr const char* name = "SastParams";
+  template <class V>
+  static void fields(V& v) {
+    using P = SastParams;
+    v(&P::time_limit,
+      ParamInfo("time_limit", "s", 1e-3, 1e6, "the search stops then (the paper: 300)"));
+    v(&P::motion, ParamInfo("motion", "TRANSIT / TRANSFER planning (MotionParams)"));
+    v(&P::sampler, ParamInfo("sampler", "SampleArrangement (SamplerParams)"));
+    // With one sampler thread, the same seed gives the same search; the plan file has it as its
+    // own `seed`.
+    v(&P::seed, ParamInfo("seed", "", 0, 1.8446744073709552e19,
+                          "every random generator of the run derives from it")
+                    .unrecorded());
+    // false is the paper's ablation (Table III): grasp configurations are still sampled.
+    v(&P::motion_checks,
+      ParamInfo("motion_checks",
+                "plan TRANSIT / TRANSFER in the search; false: plan the found plan's motions "
+                "afterwards (`--no-motion-checks`)"));
+    v(&P::move_attempts,
+      ParamInfo("move_attempts", "", 1, 1000,
+                "SampleGraspConfs + motion rounds per object move in Extend before it gives up "
+                "on the object (the paper: 1)"));
+  }
 };
 
 /// How a run ended.
@@ -120,7 +144,8 @@ struct SastResult {
 /// from a MotionPlanner; both live on the calling thread, samples come from a thread pool.
 class Sast {
  public:
-  /// Throws InputError when the robot cannot be built from the problem. Keeps its own copy of
+  /// Throws InputError when the robot cannot be built from the problem or a parameter is outside
+  /// its range (Described<SastParams>). Keeps its own copy of
   /// the problem. Every random generator of the run (the sampler threads', Extend's, OMPL's in
   /// the motion planner) is seeded from params.seed: with one sampler thread, the same seed
   /// gives the same search.

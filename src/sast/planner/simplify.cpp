@@ -83,7 +83,7 @@ struct PlanSimplifier::Candidate {
 
 PlanSimplifier::PlanSimplifier(const Problem& problem, SimplifyParams params)
     : problem_(problem),
-      params_(std::move(params)),
+      params_((checkParams(params, "simplify parameters"), std::move(params))),
       sim_(problem_),
       motion_(problem_, params_.motion) {}
 

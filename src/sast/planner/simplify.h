@@ -20,24 +20,42 @@
 
 namespace sast {
 
-/// Parameters of plan simplification.
+/// Parameters of plan simplification. Each field is described (unit, range, meaning) once, in
+/// Described<SimplifyParams> below.
 struct SimplifyParams {
-  /// SampleGraspConfs + TRANSIT/TRANSFER rounds per replanned step before a change is given up
-  /// (after the step's own grasp configurations, when it has them, were tried first).
   int attempts = 2;
-  /// s (`sast plan --simplify-time`): after this long no further change is tried and the best
-  /// plan so far (every kept change is valid) is returned; 0: no limit.
   double time_limit = 0;
-  /// Poses drawn for each run of three or more moves of one object when no other change is
-  /// valid: the change that puts the object in one new pose between the run's first and last
-  /// move (an aside pose; see PlanSimplifier). 0: no such change.
   int aside_draws = 32;
-  /// Of the poses drawn for a run that are collision-free wherever the object stays there, the
-  /// first this many (the roomiest first, then the nearest the robot) whose two moves find
-  /// grasp configurations are tried (each a full change: Stable(), grasps, motions).
   int aside_tries = 4;
-  /// Motion planning of the replanned steps (as in the search).
   MotionParams motion;
+};
+
+template <>
+struct Described<SimplifyParams> {
+  static constexpr const char* name = "SimplifyParams";
+  template <class V>
+  static void fields(V& v) {
+    using P = SimplifyParams;
+    // After the step's own grasp configurations, when it has them, were tried first.
+    v(&P::attempts, ParamInfo("attempts", "", 1, 1000,
+                              "SampleGraspConfs + TRANSIT/TRANSFER rounds per replanned step "
+                              "before a change is given up"));
+    // Every kept change is valid, so the best plan so far is returned then.
+    v(&P::time_limit, ParamInfo("time_limit", "s", 0, 1e6,
+                                "no further change is tried after this long "
+                                "(`--simplify-time`); 0: no limit"));
+    // The change puts the object in one new pose between the run's first and last move (an
+    // aside pose; see PlanSimplifier).
+    v(&P::aside_draws, ParamInfo("aside_draws", "", 0, 10000,
+                                 "poses drawn for each run of three or more moves of one object "
+                                 "when no other change is valid; 0: no such change"));
+    // Each a full change: Stable(), grasps, motions.
+    v(&P::aside_tries,
+      ParamInfo("aside_tries", "", 0, 1000,
+                "of the collision-free aside poses, the first this many (the roomiest first, "
+                "then the nearest the robot) whose moves find grasp configurations are tried"));
+    v(&P::motion, ParamInfo("motion", "motion planning of the replanned steps (MotionParams)"));
+  }
 };
 
 /// What a simplification did, and where its time went (s, wall clock of its thread).
@@ -94,7 +112,8 @@ std::string simplifySummary(const SimplifyReport& report);
 /// One instance per thread (it owns a Simulator and a MotionPlanner).
 class PlanSimplifier {
  public:
-  /// Throws InputError when the robot cannot be built from the problem.
+  /// Throws InputError when the robot cannot be built from the problem or a parameter is outside
+  /// its range (Described<SimplifyParams>).
   PlanSimplifier(const Problem& problem, SimplifyParams params = {});
 
   /// The simplified plan: `plan` (solved, with motions) with moves removed. stats.length and

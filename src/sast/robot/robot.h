@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sast/core/joints.h"
+#include "sast/core/params.h"
 #include "sast/core/pose.h"
 #include "sast/core/problem.h"
 
@@ -44,44 +45,85 @@ inline constexpr double kDefaultVelocityLimit = 1.0;
 inline constexpr double kDefaultAccelerationLimit = 1.0;
 
 /// Tuning of the inverse kinematics and the grasp sets; the defaults suit the paper's scenes.
+/// Each field is described (unit, range, meaning) once, in Described<RobotParams> below.
 struct RobotParams {
-  /// Panda: number of values of the redundancy parameter q7 tried per IK query (stratified
-  /// over its joint range in a random order, each giving up to 8 closed-form branches).
   int panda_q7_samples = 24;
-  /// URDF arms: restarts of the damped-least-squares solver per IK query.
   int ik_restarts = 80;
-  /// URDF arms: damped-least-squares iterations per restart.
   int ik_iterations = 50;
-  /// URDF arms (generic IK): configurations sampled once, at construction (shared by copies);
-  /// each query starts its first ik_restarts / 2 restarts from those whose TCP is nearest the
-  /// target (docs/robot.md), the rest from random configurations.
   int ik_seed_table = 20000;
-  /// URDF arms: a restart is abandoned when its pose error has not halved over this many
-  /// iterations (stuck at a limit or in a local minimum); 0: never.
   int ik_stall_window = 5;
-  /// URDF arms with more than 6 joints on the chain to the TCP: after each restart's solution,
-  /// up to this many more found by walking along the arm's self-motion from it (both ways).
   int ik_self_motion_steps = 3;
-  /// rad (m): the largest joint change of one self-motion step (before it is re-converged).
   double ik_self_motion_step = 0.3;
-  /// URDF arms with the Panda's kinematic chain: solve in closed form (as the built-in Panda)
-  /// instead of numerically.
   bool closed_form_ik = true;
-  /// A solution is kept when its TCP is within this distance (m) and angle (rad) of the target.
   double ik_tolerance = 1e-7;
-  /// Two solutions closer than this (max joint difference) count as one.
   double ik_distinct = 1e-3;
-  /// Free space (m) kept between each open finger and the object: an object is graspable across
-  /// a width w when w + 2 * grasp_clearance <= gripper().max_opening.
   double grasp_clearance = 0.002;
-  /// Cylinders: yaw angles (top-down) and angles around the axis (side grasps) per full turn.
   int cylinder_grasp_angles = 8;
-  /// m: the fingertips stop at least this far short of the face opposite the one a grasp
-  /// approaches (the face an object rests on when grasped top-down: the supporting surface).
   double fingertip_clearance = 0.005;
-  /// m: a grasp needs the fingers along at least this much of the object's depth (along the
-  /// approach); shallower objects are not grasped across that face pair.
   double grasp_min_contact = 0.01;
+};
+
+template <>
+struct Described<RobotParams> {
+  static constexpr const char* name = "RobotParams";
+  template <class V>
+  static void fields(V& v) {
+    using P = RobotParams;
+    // Each value of q7 gives up to 8 closed-form branches; the values are stratified over its
+    // joint range, in a random order.
+    v(&P::panda_q7_samples,
+      ParamInfo("panda_q7_samples", "", 1, 10000,
+                "Panda: values of the redundancy parameter q7 tried per IK query"));
+    v(&P::ik_restarts, ParamInfo("ik_restarts", "", 1, 10000,
+                                 "URDF arms: restarts of the damped-least-squares IK per query"));
+    v(&P::ik_iterations, ParamInfo("ik_iterations", "", 1, 100000,
+                                   "URDF arms: damped-least-squares iterations per restart"));
+    // Sampled once, at construction (shared by copies); each query starts its first
+    // ik_restarts / 2 restarts from those whose TCP is nearest the target (docs/robot.md), the
+    // rest from random configurations.
+    v(&P::ik_seed_table,
+      ParamInfo("ik_seed_table", "", 0, 1e6,
+                "URDF arms (generic IK): configurations sampled once to seed the restarts"));
+    // Stuck at a limit or in a local minimum.
+    v(&P::ik_stall_window,
+      ParamInfo("ik_stall_window", "", 0, 100000,
+                "URDF arms: a restart is abandoned when its pose error has not halved over this "
+                "many iterations; 0: never"));
+    v(&P::ik_self_motion_steps,
+      ParamInfo("ik_self_motion_steps", "", 0, 1000,
+                "URDF arms with more than 6 joints to the TCP: further solutions per restart, "
+                "walking along the self-motion (both ways)"));
+    v(&P::ik_self_motion_step,
+      ParamInfo("ik_self_motion_step", "rad", 1e-4, 3.2,
+                "largest joint change (m for prismatic joints) of one self-motion step"));
+    v(&P::closed_form_ik,
+      ParamInfo("closed_form_ik",
+                "URDF arms with the Panda's kinematic chain: IK in closed form (as the built-in "
+                "Panda), not numerically (`--generic-ik`: false)"));
+    v(&P::ik_tolerance, ParamInfo("ik_tolerance", "m and rad", 1e-12, 1e-2,
+                                  "a solution is kept when its TCP is this close to the target"));
+    v(&P::ik_distinct,
+      ParamInfo("ik_distinct", "rad", 1e-9, 1,
+                "two solutions closer than this (largest joint difference) count as one"));
+    // An object is graspable across a width w when w + 2 * grasp_clearance <=
+    // gripper().max_opening.
+    v(&P::grasp_clearance, ParamInfo("grasp_clearance", "m", 0, 0.1,
+                                     "free space kept between each open finger and the object"));
+    v(&P::cylinder_grasp_angles,
+      ParamInfo("cylinder_grasp_angles", "", 1, 360,
+                "cylinders: yaw angles (top-down) and angles around the axis (side grasps) per "
+                "full turn"));
+    // The face opposite the one a grasp approaches is the one an object rests on when grasped
+    // top-down: the supporting surface.
+    v(&P::fingertip_clearance,
+      ParamInfo("fingertip_clearance", "m", 0, 0.1,
+                "the fingertips stop at least this far short of the face opposite the approached "
+                "one"));
+    // Shallower objects are not grasped across that face pair.
+    v(&P::grasp_min_contact,
+      ParamInfo("grasp_min_contact", "m", 0, 0.5,
+                "least finger contact along the object's depth (along the approach)"));
+  }
 };
 
 /// Arm kinematics + collision geometry. Built-in Panda (RobotSpec.model == "panda") or any URDF

@@ -508,26 +508,9 @@ ValidationResult interruptedResult() {
   return failure(Check::Interrupted, "stopped by the caller before the checks ended");
 }
 
-void checkValidateParams(const ValidateParams& p) {
-  using P = ValidateParams;
-  const auto check = [](double v, P::Range r, const char* key, const char* unit) {
-    requireInRange(v, r.lo, r.hi, key, unit);
-  };
-  check(p.pose_tolerance, P::kPoseTolerance, "pose_tolerance", "");
-  check(p.tcp_tolerance, P::kTcpTolerance, "tcp_tolerance", "");
-  check(p.joint_tolerance, P::kJointTolerance, "joint_tolerance", " rad");
-  check(p.max_joint_step, P::kMaxJointStep, "max_joint_step", " rad");
-  check(p.resolution, P::kResolution, "resolution", " rad");
-  check(p.contact_tolerance, P::kContactTolerance, "contact_tolerance", " m");
-  check(p.held_tolerance, P::kHeldTolerance, "held_tolerance", " m");
-  check(p.timing_tolerance, P::kTimingTolerance, "timing_tolerance", "");
-  check(p.execution_speed, P::kExecutionSpeed, "execution_speed", " rad/s");
-  check(p.execution_tolerance, P::kExecutionTolerance, "execution_tolerance", " m");
-}
-
 ValidationResult validatePlan(const Problem& problem, const Plan& plan,
                               const ValidateParams& params, const std::atomic<bool>* interrupt) {
-  checkValidateParams(params);
+  checkParams(params, "validation parameters");
   return Validator(problem, plan, params, interrupt).run();
 }
 

@@ -4,59 +4,79 @@
 #include <atomic>
 #include <string>
 
-#include "sast/core/limits.h"
+#include "sast/core/params.h"
 #include "sast/core/plan.h"
 #include "sast/core/problem.h"
 
 namespace sast {
 
-/// Tolerances and resolutions of validatePlan(); each maps to a `sast validate` flag.
+/// Tolerances and resolutions of validatePlan(); each maps to a `sast validate` flag and is
+/// described (unit, range, meaning) once, in Described<ValidateParams> below.
 struct ValidateParams {
-  /// m and rad: how closely poses that must agree do (arrangement 0 vs the start, the last vs
-  /// the goal, objects a step does not move).
   double pose_tolerance = 1e-4;
-  /// m and rad: how closely the pick and place configurations put the TCP at object pose * grasp.
   double tcp_tolerance = 1e-3;
-  /// rad (m for prismatic joints): widening of the joint limits, and how closely a path starts
-  /// where the previous one ends.
   double joint_tolerance = 1e-6;
-  /// rad: the largest change of any joint between consecutive waypoints.
   double max_joint_step = 0.2;
-  /// rad: the largest change of any joint between configurations checked for collision along a
-  /// straight segment between waypoints.
   double resolution = 0.005;
-  /// m: a penetration of an object at rest up to this depth is contact, not collision.
   double contact_tolerance = 1e-3;
-  /// m: how deep the held object may sink into another body along a TRANSFER, which starts and
-  /// ends with it resting on a support (the motion planner's allowance).
   double held_tolerance = 2e-3;
-  /// rad and rad/s: how closely a timed plan's points follow its paths and each other (the
-  /// position and velocity reached at constant acceleration from the point before).
   double timing_tolerance = 1e-6;
-  /// Whether to replay the plan in the physics simulator after the static checks.
   bool execute = true;
-  /// rad/s: speed of the fastest-moving joint in the replay (about the Panda's joint speed limits:
-  /// the replay of a long plan costs ~0.1 ms of CPU time per simulated millisecond).
   double execution_speed = 2.0;
-  /// m: the largest displacement (of any corner of its bounding box) allowed, during the
-  /// replay, of an object that is not held.
   double execution_tolerance = 0.01;
+};
 
-  /// The valid range of each value above (docs/formats.md), enforced by validatePlan() and by
-  /// the `sast validate` flags: each check stays meaningful and its loops bounded (at most
-  /// max_joint_step / resolution collision checks per segment, and at most
-  /// max_joint_step / (execution_speed * time_step) simulator steps per waypoint).
-  using Range = ValueRange;
-  static constexpr Range kPoseTolerance{1e-9, 1.0};
-  static constexpr Range kTcpTolerance{1e-9, 1.0};
-  static constexpr Range kJointTolerance{0.0, 1.0};
-  static constexpr Range kMaxJointStep{1e-3, 10.0};
-  static constexpr Range kResolution{1e-4, 10.0};  ///< above a segment's move: its ends only
-  static constexpr Range kContactTolerance{0.0, 0.1};
-  static constexpr Range kHeldTolerance{0.0, 0.1};
-  static constexpr Range kTimingTolerance{1e-9, 1.0};
-  static constexpr Range kExecutionSpeed{0.1, 100.0};
-  static constexpr Range kExecutionTolerance{1e-6, 1.0};
+/// The ranges keep each check meaningful and its loops bounded: at most max_joint_step /
+/// resolution collision checks per segment, and at most max_joint_step / (execution_speed *
+/// time_step) simulator steps per waypoint.
+template <>
+struct Described<ValidateParams> {
+  static constexpr const char* name = "ValidateParams";
+  template <class V>
+  static void fields(V& v) {
+    using P = ValidateParams;
+    v(&P::pose_tolerance,
+      ParamInfo("pose_tolerance", "m and rad", 1e-9, 1,
+                "how closely poses that must agree do (arrangement 0 vs the start, the last vs "
+                "the goal, objects a step does not move)"));
+    v(&P::tcp_tolerance,
+      ParamInfo("tcp_tolerance", "m and rad", 1e-9, 1,
+                "how closely the pick and place configurations put the TCP at object pose * "
+                "grasp"));
+    v(&P::joint_tolerance,
+      ParamInfo("joint_tolerance", "rad", 0, 1,
+                "widening of the joint limits (m for prismatic joints), and how closely a path "
+                "starts where the previous one ends"));
+    v(&P::max_joint_step, ParamInfo("max_joint_step", "rad", 1e-3, 10,
+                                    "largest change of any joint between consecutive waypoints"));
+    // Above a segment's move: its ends only.
+    v(&P::resolution, ParamInfo("resolution", "rad", 1e-4, 10,
+                                "largest change of any joint between configurations checked for "
+                                "collision along a straight segment between waypoints"));
+    v(&P::contact_tolerance,
+      ParamInfo("contact_tolerance", "m", 0, 0.1,
+                "a penetration of an object at rest up to this depth is contact, not collision"));
+    // A TRANSFER starts and ends with the held object resting on a support (the motion
+    // planner's allowance).
+    v(&P::held_tolerance, ParamInfo("held_tolerance", "m", 0, 0.1,
+                                    "how deep the held object may sink into another body along "
+                                    "a TRANSFER"));
+    // The position and velocity reached at constant acceleration from the point before.
+    v(&P::timing_tolerance,
+      ParamInfo("timing_tolerance", "rad and rad/s", 1e-9, 1,
+                "how closely a timed plan's points follow its paths and each other"));
+    v(&P::execute, ParamInfo("execute",
+                             "replay the plan in the physics simulator after the "
+                             "static checks (`--no-execute`: false)"));
+    // About the Panda's joint speed limits: the replay of a long plan costs ~0.1 ms of CPU time
+    // per simulated millisecond.
+    v(&P::execution_speed, ParamInfo("execution_speed", "rad/s", 0.1, 100,
+                                     "speed of the fastest-moving joint in the replay"));
+    v(&P::execution_tolerance,
+      ParamInfo("execution_tolerance", "m", 1e-6, 1,
+                "largest displacement (of any corner of its bounding box) of an object that is "
+                "not held during the replay"));
+  }
 };
 
 /// The check that found a plan invalid.
@@ -99,9 +119,6 @@ struct ValidationResult {
   double amount = 0;          ///< how far off: displacement, distance or angle, joint value
   std::string message;        ///< one line naming all of the above, e.g. what collided
 };
-
-/// Throws InputError naming the first value of `params` outside its ValidateParams range.
-void checkValidateParams(const ValidateParams& params);
 
 /// Checks `plan` for `problem`, independently of the planner's own checks: every arrangement
 /// collision-free and stable, the first the start and the last the goal; each step moves exactly
