@@ -134,4 +134,22 @@ std::vector<Pose> Robot::grasps(const Shape& shape) const {
   return {};
 }
 
+double Robot::graspWidth(const Shape& shape, const Pose& grasp) const {
+  const Eigen::Vector3d y = grasp.linear().col(1);
+  double w = 0;
+  switch (shape.type) {
+    case Shape::Type::Box:
+      w = y.cwiseAbs().dot(shape.size);
+      break;
+    case Shape::Type::Sphere:
+      w = 2 * shape.radius;
+      break;
+    case Shape::Type::Cylinder:
+      w = std::abs(y.z()) * shape.length +
+          2 * shape.radius * std::sqrt(std::max(0.0, 1 - y.z() * y.z()));
+      break;
+  }
+  return std::min(w, gripper_.max_opening);
+}
+
 }  // namespace sast
