@@ -4,7 +4,7 @@
 # link to its own source folder alone, and the others come through target_link_libraries. An
 # include in the wrong direction (sim including planner, say) therefore fails to compile.
 #
-#   core <- problems, robot, sim;  robot <- motion;  motion, sim <- planner;
+#   core <- problems, robot, sim;  robot, sim <- motion;  motion, sim <- planner;
 #   io (core, robot), validate (robot, sim), bench (planner, problems, io) above.
 include(GNUInstallDirs)
 function(sast_module name)

@@ -10,7 +10,6 @@
 #include <dart/collision/DistanceOption.hpp>
 #include <dart/collision/fcl/FCLCollisionDetector.hpp>
 #include <dart/dynamics/BodyNode.hpp>
-#include <dart/dynamics/BoxShape.hpp>
 #include <dart/dynamics/CapsuleShape.hpp>
 #include <dart/dynamics/CylinderShape.hpp>
 #include <dart/dynamics/Joint.hpp>
@@ -28,12 +27,12 @@
 #include "sast/core/log.h"
 #include "sast/motion/capsule_scene.h"
 #include "sast/robot/capsules.h"
+#include "sast/sim/dart_shape.h"
 
 namespace sast {
 namespace {
 
 using dart::dynamics::Frame;
-using dart::dynamics::ShapePtr;
 using dart::dynamics::SimpleFrame;
 
 // FCL's primitive mode (exact boxes, spheres, cylinders instead of their meshes) logs a warning
@@ -43,19 +42,6 @@ dart::collision::CollisionDetectorPtr makeDetector() {
   withCerrLogged(
       [&] { detector->setPrimitiveShapeType(dart::collision::FCLCollisionDetector::PRIMITIVE); });
   return detector;
-}
-
-// The DART shape of a problem shape.
-ShapePtr makeShape(const Shape& s) {
-  switch (s.type) {
-    case Shape::Type::Box:
-      return std::make_shared<dart::dynamics::BoxShape>(s.size);
-    case Shape::Type::Sphere:
-      return std::make_shared<dart::dynamics::SphereShape>(s.radius);
-    case Shape::Type::Cylinder:
-      return std::make_shared<dart::dynamics::CylinderShape>(s.radius, s.length);
-  }
-  return nullptr;
 }
 
 /// Puts a skeleton's joint positions back as they were found when it goes out of scope: the
@@ -155,7 +141,7 @@ struct CollisionScene::Impl {
     for (std::size_t i = 0; i < problem.obstacles().size(); ++i) {
       const Obstacle& ob = problem.obstacles()[i];
       auto f = std::make_shared<SimpleFrame>(Frame::World(), ob.name, ob.pose);
-      f->setShape(makeShape(ob.shape));
+      f->setShape(dartShape(ob.shape));
       add(f.get(), {Entry::Obstacle, static_cast<int>(i), ob.name});
       frames.push_back(f);
     }
@@ -163,12 +149,12 @@ struct CollisionScene::Impl {
     for (std::size_t i = 0; i < problem.objects().size(); ++i) {
       const Object& obj = problem.objects()[i];
       auto f = std::make_shared<SimpleFrame>(Frame::World(), obj.name);
-      f->setShape(makeShape(obj.shape));
+      f->setShape(dartShape(obj.shape));
       add(f.get(), {Entry::Object, static_cast<int>(i), obj.name});
       objects.push_back(f);
       shapes.push_back(obj.shape);
       auto h = std::make_shared<SimpleFrame>(robot.tcpBody(), "held " + obj.name);
-      h->setShape(makeShape(obj.shape));
+      h->setShape(dartShape(obj.shape));
       add(h.get(), {Entry::Held, static_cast<int>(i), "held " + obj.name});
       held_frames.push_back(h);
       object_singles.push_back(single(f.get()));

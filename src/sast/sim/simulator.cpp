@@ -16,12 +16,9 @@
 #include <dart/constraint/DantzigBoxedLcpSolver.hpp>
 #include <dart/constraint/PgsBoxedLcpSolver.hpp>
 #include <dart/dynamics/BodyNode.hpp>
-#include <dart/dynamics/BoxShape.hpp>
-#include <dart/dynamics/CylinderShape.hpp>
 #include <dart/dynamics/FreeJoint.hpp>
 #include <dart/dynamics/ShapeNode.hpp>
 #include <dart/dynamics/Skeleton.hpp>
-#include <dart/dynamics/SphereShape.hpp>
 #include <dart/dynamics/WeldJoint.hpp>
 #include <dart/simulation/World.hpp>
 #include <functional>
@@ -35,6 +32,7 @@
 #include "sast/core/limits.h"
 #include "sast/core/log.h"
 #include "sast/core/stopwatch.h"
+#include "sast/sim/dart_shape.h"
 
 namespace sast {
 
@@ -42,18 +40,6 @@ namespace dd = dart::dynamics;
 namespace dc = dart::collision;
 
 namespace {
-
-std::shared_ptr<dd::Shape> makeShape(const Shape& s) {
-  switch (s.type) {
-    case Shape::Type::Box:
-      return std::make_shared<dd::BoxShape>(s.size);
-    case Shape::Type::Sphere:
-      return std::make_shared<dd::SphereShape>(s.radius);
-    case Shape::Type::Cylinder:
-      return std::make_shared<dd::CylinderShape>(s.radius, s.length);
-  }
-  return nullptr;
-}
 
 bool hasCylinder(const Problem& p) {
   for (const Obstacle& o : p.obstacles())
@@ -353,7 +339,7 @@ Simulator::Simulator(const Problem& problem, SimulatorOptions options)
   dd::BodyNode* ground = w.obstacles->createJointAndBodyNodePair<dd::WeldJoint>(nullptr).second;
   for (const Obstacle& o : problem_.obstacles()) {
     dd::ShapeNode* sn = ground->createShapeNodeWith<dd::CollisionAspect, dd::DynamicsAspect>(
-        makeShape(o.shape), o.name);
+        dartShape(o.shape), o.name);
     sn->setRelativeTransform(o.pose);
     sn->getDynamicsAspect()->setFrictionCoeff(ph.friction);
     sn->getDynamicsAspect()->setRestitutionCoeff(0.0);
@@ -370,7 +356,7 @@ Simulator::Simulator(const Problem& problem, SimulatorOptions options)
     dd::BodyNode* bn =
         s->createJointAndBodyNodePair<dd::FreeJoint>(nullptr, dd::FreeJoint::Properties(), body)
             .second;
-    const auto shape = makeShape(o.shape);
+    const auto shape = dartShape(o.shape);
     dd::ShapeNode* sn =
         bn->createShapeNodeWith<dd::CollisionAspect, dd::DynamicsAspect>(shape, o.name);
     sn->getDynamicsAspect()->setFrictionCoeff(ph.friction);

@@ -11,12 +11,9 @@
 #include "sast/core/joints.h"
 #include "sast/core/problem.h"
 #include "sast/robot/robot.h"
+#include "sast/sim/dart_shape.h"  // dartShape(), for the scene and the replay
 
 namespace sast {
-
-/// `shape` as a DART shape, every extent reduced by 2 * `shrink` (radii by `shrink`) but never
-/// below half of it.
-dart::dynamics::ShapePtr dartShape(const Shape& shape, double shrink = 0);
 
 /// A copy of `robot`'s skeleton for FCL, which has no capsules: each capsule becomes the cylinder
 /// and the two spheres it is made of. Every collision shape gets a DynamicsAspect.
