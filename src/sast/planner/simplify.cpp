@@ -4,31 +4,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
+#include "sast/core/stopwatch.h"
 #include "sast/planner/parameters.h"
 #include "sast/planner/sampler.h"
 
 namespace sast {
 
 namespace {
-
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-/// Adds the wall time of its scope to `total`.
-class Stopwatch {
- public:
-  explicit Stopwatch(double& total) : total_(total), begin_(now()) {}
-  ~Stopwatch() { total_ += now() - begin_; }
-
- private:
-  double& total_;
-  double begin_;
-};
 
 /// The random stream of makeRng() the simplifier draws grasps from (0 is the search's, 1 + t
 /// its sampler threads').
@@ -474,7 +459,7 @@ std::optional<Plan> PlanSimplifier::motions(const Plan& plan, const Candidate& c
 
 Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyReport* report,
                               const std::atomic<bool>* interrupt) {
-  const double started = now();
+  const double started = monotonicSeconds();
   const std::size_t checks = sim_.stabilityChecks(), steps = sim_.stabilitySteps();
   rng_ = makeRng(seed, kSimplifyStream);
   aside_rng_ = makeRng(seed, kAsideStream);
@@ -482,7 +467,7 @@ Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyRepo
   report_ = {};
   auto stop = [&] {
     return (interrupt != nullptr && interrupt->load()) ||
-           (params_.time_limit > 0 && now() - started >= params_.time_limit);
+           (params_.time_limit > 0 && monotonicSeconds() - started >= params_.time_limit);
   };
 
   Plan cur = plan;
@@ -510,7 +495,7 @@ Plan PlanSimplifier::simplify(const Plan& plan, std::uint64_t seed, SimplifyRepo
       if (!changed && stop()) report_.stopped = true;
     }
   }
-  report_.time = now() - started;
+  report_.time = monotonicSeconds() - started;
   report_.stability_checks = sim_.stabilityChecks() - checks;
   report_.stability_steps = sim_.stabilitySteps() - steps;
   cur.stats.length = static_cast<int>(cur.steps.size());
