@@ -5,7 +5,6 @@
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
-#include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <optional>
@@ -16,6 +15,7 @@
 #include "interruptible.h"
 #include "params.h"
 #include "sast/core/error.h"
+#include "sast/core/log.h"
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
 #include "sast/io/problem_io.h"
@@ -631,11 +631,7 @@ void bindLog(py::module_& m) {
   // The library logs through spdlog's default logger; spdlog's own writes to stdout, so the
   // module's messages go to stderr instead, as those of the `sast` command (unless an
   // application installed a logger of its own before importing the module).
-  if (spdlog::default_logger()->name().empty()) {
-    auto log = spdlog::stderr_logger_mt("sast");
-    log->set_pattern("%v");
-    spdlog::set_default_logger(log);
-  }
+  sast::logToStderr();
   m.def(
       "set_log_level",
       [](const std::string& name) {

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `sast`: a thin command-line layer over the sast library.
-#include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdint>
@@ -9,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/terminal.h"
 #include "sast/core/error.h"
+#include "sast/core/log.h"
 
 int main(int argc, char** argv) {
   using namespace sast::cli;
@@ -19,9 +19,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   // Messages on stderr (results go to stdout): the log of sast and of DART and OMPL under it,
   // the profile and progress lines; errors are printed below, whatever the level.
-  auto log = spdlog::stderr_logger_mt("sast");
-  log->set_pattern("%v");
-  spdlog::set_default_logger(log);
+  sast::logToStderr();
   spdlog::set_level(spdlog::level::info);
   app.fallthrough();  // the options below may also follow the subcommand
   auto* verbose = app.add_flag_function(

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sast/core/log.h"
 
+#include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <iostream>
@@ -25,6 +26,13 @@ void withCerrLogged(const std::function<void()>& f) {
     }
   } restore{std::cerr.rdbuf(captured.rdbuf()), captured};
   f();
+}
+
+void logToStderr() {
+  if (!spdlog::default_logger()->name().empty()) return;
+  auto log = spdlog::stderr_logger_mt("sast");
+  log->set_pattern("%v");
+  spdlog::set_default_logger(log);
 }
 
 }  // namespace sast

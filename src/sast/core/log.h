@@ -18,4 +18,10 @@ namespace sast {
 /// the buffer is restored even when `f` throws.
 void withCerrLogged(const std::function<void()>& f);
 
+/// Makes spdlog's default logger write bare messages ("%v") to stderr, as a logger named "sast",
+/// unless an application installed a default logger of its own: spdlog's own (unnamed) writes
+/// to stdout, where the `sast` command prints its results. The command and the Python module
+/// call it before they log anything.
+void logToStderr();
+
 }  // namespace sast
