@@ -5,7 +5,9 @@
 # include in the wrong direction (sim including planner, say) therefore fails to compile.
 #
 #   core <- problems, robot, sim;  robot, sim <- motion;  motion, sim <- planner;
-#   io (core, robot), validate (robot, sim), bench (planner, problems, io) above.
+#   io (core), viewer (io, robot), validate (robot, sim), bench (planner, problems, io, validate)
+#   above. viewer, the HTML replay, is the one target whose files are in another's folder (io's:
+#   src/sast/io/CMakeLists.txt).
 include(GNUInstallDirs)
 function(sast_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPENDS;PUBLIC;PRIVATE" ${ARGN})
@@ -41,7 +43,7 @@ add_subdirectory(bench)
 add_library(sast INTERFACE)
 add_library(sast::sast ALIAS sast)
 target_link_libraries(sast INTERFACE sast::core sast::problems sast::robot sast::sim sast::motion
-                                     sast::planner sast::io sast::validate sast::bench)
+                                     sast::planner sast::io sast::viewer sast::validate sast::bench)
 set_target_properties(sast PROPERTIES EXPORT_NAME sast)
 install(TARGETS sast EXPORT sastTargets)
 

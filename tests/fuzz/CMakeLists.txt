@@ -1,13 +1,12 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets of the two loaders (clang only; scripts/fuzz builds and runs them). They are
 # built from the sources of the modules core and io (taken from those targets, so that a file
-# added there is fuzzed too), without io's HTML replay, the one part of them that needs DART:
+# added there is fuzzed too), which need no DART (the HTML replay, which does, is sast::viewer):
 # a fuzz build compiles a handful of files instead of the whole library.
 set(SAST_SRC ${PROJECT_SOURCE_DIR}/src/sast)
 get_target_property(fuzz_core_sources sast_core SOURCES)
 list(TRANSFORM fuzz_core_sources PREPEND ${SAST_SRC}/core/)
 get_target_property(fuzz_io_sources sast_io SOURCES)
-list(FILTER fuzz_io_sources EXCLUDE REGEX "html_view|viewer_bundle")
 list(TRANSFORM fuzz_io_sources PREPEND ${SAST_SRC}/io/)
 add_library(sast_fuzz_loaders STATIC ${fuzz_core_sources} ${fuzz_io_sources})
 target_include_directories(sast_fuzz_loaders PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,11 +1,22 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# The files: problem YAML, plan JSON, the HTML replay, writing files.
-sast_module(io SOURCES file_io.cpp problem_io.cpp plan_io.cpp html_view.cpp trajectory_io.cpp DEPENDS core robot
+# The files: problem YAML, plan JSON, the joint trajectory, writing files.
+sast_module(io SOURCES file_io.cpp problem_io.cpp plan_io.cpp trajectory_io.cpp DEPENDS core
             PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+
+# The HTML replay (html_view.h) is a module of its own, sast::viewer: it alone needs the robot
+# (the page draws the arm's collision primitives) and, at build time, Node.js (the bundled
+# viewer), so io links neither. Its two files stay in this folder, so that its header keeps its
+# path, sast/io/html_view.h, for its users (cli, python, tests) and is installed with io's.
+add_library(sast_viewer html_view.cpp)
+add_library(sast::viewer ALIAS sast_viewer)
+target_link_libraries(sast_viewer PUBLIC sast::io PRIVATE sast::robot nlohmann_json::nlohmann_json)
+target_compile_options(sast_viewer PRIVATE -Wall -Wextra)
+set_target_properties(sast_viewer PROPERTIES EXPORT_NAME viewer POSITION_INDEPENDENT_CODE ON)
+install(TARGETS sast_viewer EXPORT sastTargets)
 
 if(NOT SAST_WITH_VIEWER)
   # htmlView() then says that this build has no viewer (docs/architecture.md: minimal builds).
-  target_compile_definitions(sast_io PRIVATE SAST_WITHOUT_VIEWER)
+  target_compile_definitions(sast_viewer PRIVATE SAST_WITHOUT_VIEWER)
   return()
 endif()
 
@@ -37,4 +48,4 @@ add_custom_command(
   DEPENDS ${SAST_VIEWER_SOURCES}
   COMMENT "Bundling the HTML viewer (web/) into viewer_bundle.cpp"
   VERBATIM)
-target_sources(sast_io PRIVATE ${SAST_VIEWER_CPP})
+target_sources(sast_viewer PRIVATE ${SAST_VIEWER_CPP})
