@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// IK per successful solve (docs/robot.md, bench/URDF.md): the built-in Panda's closed form, the
-// Panda-like URDF arm (tests/data/panda_like_description) in closed form and with the generic
-// solver (and the generic solver without its seed table, without its self-motion walks), and
-// the generic solver on the 6-DOF mesh arm. range(0) = solutions asked for per query.
+// IK per successful solve (docs/robot.md, bench/results/2026-12-18-8e4610f/URDF.md): the
+// built-in Panda's closed form, the Panda-like URDF arm (tests/data/panda_like_description) in
+// closed form and with the generic solver (and the generic solver without its seed table,
+// without its self-motion walks), and the generic solver on the 6-DOF mesh arm. range(0) =
+// solutions asked for per query.
 //
 // Targets: 256 TCP poses, FK of uniformly random in-limit configurations (every one reachable)
 // drawn with seed 2, not 1: the seed table draws its configurations with seed 1, and targets
