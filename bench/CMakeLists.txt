@@ -18,3 +18,10 @@ target_link_libraries(bench_ik PRIVATE sast::sast benchmark::benchmark)
 target_compile_options(bench_ik PRIVATE -Wall -Wextra)
 target_compile_definitions(bench_ik PRIVATE SAST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 target_include_directories(bench_ik PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# TRANSIT and TRANSFER queries on a 6-cube scene, both collision models (docs/motion.md).
+add_executable(bench_motion bench_motion.cpp)
+target_link_libraries(bench_motion PRIVATE sast::sast benchmark::benchmark)
+target_compile_options(bench_motion PRIVATE -Wall -Wextra)
+# The motion scenes it shares with the motion tests (tests/motion/scenes.h).
+target_include_directories(bench_motion PRIVATE ${PROJECT_SOURCE_DIR}/tests)

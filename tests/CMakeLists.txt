@@ -54,7 +54,7 @@ if(SAST_CXX_TESTS)
     add_subdirectory(${dir})
   endforeach()
 endif()
-# C++ tests (when SAST_CXX_TESTS) and more: the TRANSIT benchmark program, bench/plot's test.
+# C++ tests (when SAST_CXX_TESTS) and more: bench/plot's test (tests/bench).
 add_subdirectory(motion)
 add_subdirectory(bench)
 if(SAST_WITH_VIEWER AND SAST_BROWSER_TESTS)

@@ -5,11 +5,3 @@ if(SAST_CXX_TESTS)
             test_transfer_clearance.cpp test_urdf_motion.cpp
             ../support/hand_plan.cpp)
 endif()
-
-# The TRANSIT benchmark: built with the tests, run by hand (not by ctest).
-if(SAST_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
-  add_executable(bench_motion bench_motion.cpp)
-  target_link_libraries(bench_motion PRIVATE sast::sast benchmark::benchmark)
-  target_compile_options(bench_motion PRIVATE -Wall -Wextra)
-endif()

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Time of TRANSIT and TRANSFER queries on a 6-cube scene (docs/motion.md). Not run by ctest:
-//   build/tests/motion/bench_motion --benchmark_repetitions=10
+//   build/bench/bench_motion --benchmark_repetitions=10
 #include <benchmark/benchmark.h>
 
+#include "motion/scenes.h"
 #include "sast/problems/generators.h"
 #include "sast/robot/capsules.h"
-#include "scenes.h"
 
 namespace sast {
 namespace {
