@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "sast/core/error.h"
-#include "sast/io/problem_io.h"
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
+#include "sast/io/problem_io.h"
 #include "sast/robot/robot.h"
 
 namespace sast {

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "sast/core/problem.h"
 #include "sast/core/plan.h"
+#include "sast/core/problem.h"
 #include "sast/robot/robot.h"
 
 namespace sast::test {

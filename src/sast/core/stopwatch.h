@@ -8,8 +8,7 @@ namespace sast {
 
 /// s on the steady clock, from an arbitrary fixed point.
 inline double monotonicSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 /// Adds the wall time of its scope (s) to `total`.

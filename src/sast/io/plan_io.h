@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "sast/core/problem.h"
 #include "sast/core/plan.h"
+#include "sast/core/problem.h"
 
 namespace sast {
 
