@@ -39,6 +39,15 @@ option(SAST_WITH_PYTHON "Build the Python module sast (python/: needs pybind11-d
 # run configures build/ so and runs the C++ suite in the sanitized tree (scripts/sanitize).
 option(SAST_CXX_TESTS "Build and register the C++ tests (GoogleTest)" ON)
 
+# The project's warnings, on every target of its own: -Wall -Wextra, and with SAST_WERROR -Werror
+# too. On in scripts/test and scripts/sanitize, so that CI fails on a warning; off by default,
+# so that a compiler newer than CI's, with warnings of its own, still builds a user's copy.
+option(SAST_WERROR "Treat compiler warnings as errors (-Werror)" OFF)
+set(SAST_WARNINGS -Wall -Wextra)
+if(SAST_WERROR)
+  list(APPEND SAST_WARNINGS -Werror)
+endif()
+
 # AddressSanitizer + UndefinedBehaviorSanitizer (GCC) for every target of the tree, and their
 # runtime options and suppressions (tests/sanitize/) for every test: scripts/sanitize.
 option(SAST_SANITIZE "Build with ASan + UBSan and run the tests under them" OFF)

@@ -4,7 +4,7 @@
 pybind11_add_module(sast_python module.cpp)
 set_target_properties(sast_python PROPERTIES OUTPUT_NAME sast LIBRARY_OUTPUT_DIRECTORY
                                              ${PROJECT_BINARY_DIR}/python)
-target_compile_options(sast_python PRIVATE -Wall -Wextra)
+target_compile_options(sast_python PRIVATE ${SAST_WARNINGS})
 target_link_libraries(sast_python PRIVATE sast::sast spdlog::spdlog)
 
 set(SAST_PYTHON_INSTALL_DIR

@@ -29,7 +29,7 @@ function(sast_test name)
     target_link_libraries(${name} PRIVATE sast_sanitize_options)
   endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_options(${name} PRIVATE ${SAST_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     SAST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     SAST_EXECUTABLE="$<TARGET_FILE:sast_cli>")

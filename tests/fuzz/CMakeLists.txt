@@ -19,7 +19,7 @@ target_link_libraries(sast_fuzz_loaders PUBLIC Eigen3::Eigen PRIVATE yaml-cpp sp
 foreach(loader problem plan)
   add_executable(fuzz_${loader} fuzz_${loader}.cpp)
   target_link_libraries(fuzz_${loader} PRIVATE sast_fuzz_loaders)
-  target_compile_options(fuzz_${loader} PRIVATE -Wall -Wextra -fsanitize=fuzzer)
+  target_compile_options(fuzz_${loader} PRIVATE ${SAST_WARNINGS} -fsanitize=fuzzer)
   target_link_options(fuzz_${loader} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(fuzz_${loader} PRIVATE
     SAST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
