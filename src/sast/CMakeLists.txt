@@ -5,7 +5,8 @@
 # include in the wrong direction (sim including planner, say) therefore fails to compile.
 #
 #   core <- problems, robot, sim;  robot <- motion;  motion, sim <- planner;
-#   io (core, robot), validate (robot, sim), bench (planner, problems, io) above.
+#   io (core, robot), validate (robot, sim), bench (planner, problems, io, validate) above
+#   (docs/architecture.md).
 include(GNUInstallDirs)
 function(sast_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPENDS;PUBLIC;PRIVATE" ${ARGN})

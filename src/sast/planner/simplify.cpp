@@ -30,8 +30,9 @@ class Stopwatch {
   double begin_;
 };
 
-/// The random stream of makeRng() the simplifier draws grasps from (0 is the search's, 1 + t
-/// its sampler threads').
+/// The random stream of makeRng() the simplifier draws grasps from (0 is the search's, 1 + r
+/// SampleArrangement's round r, whichever thread runs it: apart from these while fewer than
+/// 2^32 - 1 rounds are run).
 constexpr std::uint64_t kSimplifyStream = 1ull << 32;
 /// The stream of the aside poses' draws: grasps are drawn as before wherever no aside pose is.
 constexpr std::uint64_t kAsideStream = kSimplifyStream + 1;
