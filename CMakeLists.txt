@@ -92,6 +92,11 @@ add_subdirectory(src/sast)
 # The thin command-line layer.
 add_subdirectory(src/cli)
 
+# The licence (BSD 3-Clause) with the installed package, where its documentation goes:
+# share/doc/sast.
+include(GNUInstallDirs)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 # Performance measurements (docs/simulator.md, docs/motion.md).
 if(SAST_BUILD_BENCHMARKS)
   add_subdirectory(bench)
