@@ -29,7 +29,7 @@ function(sast_test name)
     target_link_libraries(${name} PRIVATE sast_sanitize_options)
   endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_options(${name} PRIVATE ${SAST_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     SAST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     SAST_EXECUTABLE="$<TARGET_FILE:sast_cli>")
@@ -54,7 +54,7 @@ if(SAST_CXX_TESTS)
     add_subdirectory(${dir})
   endforeach()
 endif()
-# C++ tests (when SAST_CXX_TESTS) and more: the TRANSIT benchmark program, bench/plot's test.
+# C++ tests (when SAST_CXX_TESTS) and more: bench/plot's test (tests/bench).
 add_subdirectory(motion)
 add_subdirectory(bench)
 if(SAST_WITH_VIEWER AND SAST_BROWSER_TESTS)

@@ -6,8 +6,8 @@
 #
 #   core <- problems, robot, sim;  robot, sim <- motion;  motion, sim <- planner;
 #   io (core), viewer (io, robot), validate (robot, sim), bench (planner, problems, io, validate)
-#   above. viewer, the HTML replay, is the one target whose files are in another's folder (io's:
-#   src/sast/io/CMakeLists.txt).
+#   above (docs/architecture.md). viewer, the HTML replay, is the one target whose files are in
+#   another's folder (io's: src/sast/io/CMakeLists.txt).
 include(GNUInstallDirs)
 function(sast_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPENDS;PUBLIC;PRIVATE" ${ARGN})
@@ -21,7 +21,7 @@ function(sast_module name)
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   list(TRANSFORM M_DEPENDS PREPEND sast::)
   target_link_libraries(${target} PUBLIC ${M_DEPENDS} ${M_PUBLIC} PRIVATE ${M_PRIVATE})
-  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  target_compile_options(${target} PRIVATE ${SAST_WARNINGS})
   # Position-independent, so that a shared object (the Python module, a consumer's plugin) can
   # link the static libraries.
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)

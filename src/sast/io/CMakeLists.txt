@@ -10,7 +10,7 @@ sast_module(io SOURCES file_io.cpp problem_io.cpp plan_io.cpp trajectory_io.cpp 
 add_library(sast_viewer html_view.cpp)
 add_library(sast::viewer ALIAS sast_viewer)
 target_link_libraries(sast_viewer PUBLIC sast::io PRIVATE sast::robot nlohmann_json::nlohmann_json)
-target_compile_options(sast_viewer PRIVATE -Wall -Wextra)
+target_compile_options(sast_viewer PRIVATE ${SAST_WARNINGS})
 set_target_properties(sast_viewer PROPERTIES EXPORT_NAME viewer POSITION_INDEPENDENT_CODE ON)
 install(TARGETS sast_viewer EXPORT sastTargets)
 
