@@ -8,6 +8,7 @@
 #include <chrono>
 
 #include "sast/core/error.h"
+#include "sast/core/stopwatch.h"
 #include "sast/io/problem_io.h"
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
@@ -17,10 +18,6 @@
 namespace sast {
 
 namespace {
-
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 /// SAST's outcome in OMPL's terms, for the log's "status ENUM".
 ompl::base::PlannerStatus::StatusType omplStatus(SastStatus status) {
@@ -114,7 +111,7 @@ Benchmark::Benchmark(const std::vector<std::string>& inputs, BenchParams params)
 }
 
 BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn progress) {
-  const double started = now();
+  const double started = monotonicSeconds();
   BenchExperiment e;
   e.version = std::string("sast version ") + SAST_VERSION;
   e.machine = thisMachine();
@@ -239,7 +236,7 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
       }
     }
   }
-  e.total_time = now() - started;
+  e.total_time = monotonicSeconds() - started;
   return e;
 }
 
