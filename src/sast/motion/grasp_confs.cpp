@@ -9,6 +9,7 @@
 namespace sast {
 
 using motion_detail::fail;
+using motion_detail::failStraight;
 
 namespace ob = ompl::base;
 
@@ -123,8 +124,8 @@ std::optional<GraspConfs> MotionPlanner::sampleGraspConfs(
       return fail(why, MotionStatus::GraspInCollision,
                   "every IK solution grasping " + name + " collides, last: " + collision + tried);
     case kPickSegment:
-      return fail(
-          why, MotionStatus::StraightInfeasible,
+      return failStraight(
+          why, segment.segment, segment.cause,
           "no pick of " + name + " has its straight segments, last: " + segment.reason + tried);
     case kNoPlaceIk:
       return fail(why, MotionStatus::Unreachable,
@@ -135,8 +136,8 @@ std::optional<GraspConfs> MotionPlanner::sampleGraspConfs(
     case kPlaceSegment:
       break;
   }
-  return fail(
-      why, MotionStatus::StraightInfeasible,
+  return failStraight(
+      why, segment.segment, segment.cause,
       "no place of " + name + " has its straight segments, last: " + segment.reason + tried);
 }
 

@@ -86,6 +86,46 @@ std::nullopt_t motion_detail::fail(MotionFailure* why, MotionStatus status, std:
   return std::nullopt;
 }
 
+std::nullopt_t motion_detail::failStraight(MotionFailure* why, StraightSegment segment,
+                                           StraightCause cause, std::string reason) {
+  if (why) *why = {MotionStatus::StraightInfeasible, std::move(reason), segment, cause};
+  return std::nullopt;
+}
+
+const char* straightSegmentName(StraightSegment segment) {
+  switch (segment) {
+    case StraightSegment::None:
+      return "";
+    case StraightSegment::Approach:
+      return "approach";
+    case StraightSegment::Retreat:
+      return "retreat";
+    case StraightSegment::Lift:
+      return "lift";
+    case StraightSegment::Descent:
+      return "descent";
+  }
+  return "?";
+}
+
+const char* straightCauseName(StraightCause cause) {
+  switch (cause) {
+    case StraightCause::None:
+      return "";
+    case StraightCause::NoIk:
+      return "no IK";
+    case StraightCause::JointLimits:
+      return "joint limits";
+    case StraightCause::IkJump:
+      return "IK jump";
+    case StraightCause::OffTheLine:
+      return "off the line";
+    case StraightCause::Collision:
+      return "collision";
+  }
+  return "?";
+}
+
 std::string motion_detail::describe(const JointVector& q) {
   std::string s = "[";
   for (Eigen::Index i = 0; i < q.size(); ++i) s += (i ? ", " : "") + std::to_string(q[i]);

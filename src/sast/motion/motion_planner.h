@@ -137,10 +137,29 @@ enum class MotionStatus {
 /// Name of a status, as in the enum ("GoalInCollision").
 const char* motionStatusName(MotionStatus status);
 
-/// The outcome of a failed query: a status and a one-line reason.
+/// The straight segment of a StraightInfeasible failure.
+enum class StraightSegment { None, Approach, Retreat, Lift, Descent };
+/// Why a straight segment failed.
+enum class StraightCause {
+  None,
+  NoIk,         ///< no IK solution at a waypoint
+  JointLimits,  ///< a waypoint outside the joint limits
+  IkJump,       ///< a joint changes by more than waypoint_step between two waypoints
+  OffTheLine,   ///< the TCP leaves the line by more than straight_tolerance
+  Collision,    ///< the segment collides (or its far end is within the transfer clearance)
+};
+/// "approach", "retreat", "lift", "descent" ("" for None).
+const char* straightSegmentName(StraightSegment segment);
+/// "no IK", "joint limits", "IK jump", "off the line", "collision" ("" for None).
+const char* straightCauseName(StraightCause cause);
+
+/// The outcome of a failed query: a status and a one-line reason, and for StraightInfeasible the
+/// segment and its cause as values.
 struct MotionFailure {
   MotionStatus status = MotionStatus::Ok;
   std::string reason;
+  StraightSegment segment = StraightSegment::None;
+  StraightCause cause = StraightCause::None;
 };
 
 /// TRANSIT / TRANSFER (Definitions 3-4 of the paper) over OMPL RRTConnect in the arm's joint

@@ -33,6 +33,10 @@ namespace motion_detail {
 /// Sets *why (when given) to the failure; nullopt.
 std::nullopt_t fail(MotionFailure* why, MotionStatus status, std::string reason);
 
+/// fail() with StraightInfeasible, the segment and its cause.
+std::nullopt_t failStraight(MotionFailure* why, StraightSegment segment, StraightCause cause,
+                            std::string reason);
+
 /// q as "[q0, q1, ...]", for the reasons of failures.
 std::string describe(const JointVector& q);
 
@@ -116,12 +120,12 @@ struct MotionPlanner::Impl {
   // than waypoint_step between two (no IK branch jump), the TCP within straight_tolerance of the
   // line at every waypoint and midway between two, collision-free in the current scene.
   std::optional<JointPath> straight(const JointVector& q0, const Eigen::Vector3d& offset,
-                                    const char* what, MotionFailure* why);
+                                    StraightSegment segment, MotionFailure* why);
 
   // A straight segment (or its failure) whose far end, where a free part starts or ends, must
   // also keep the clearance (`where`: "after the lift").
-  std::optional<JointPath> clearAtEnd(std::optional<JointPath> path, const std::string& where,
-                                      MotionFailure* why);
+  std::optional<JointPath> clearAtEnd(std::optional<JointPath> path, StraightSegment segment,
+                                      const std::string& where, MotionFailure* why);
 
   // TRANSFER's straight lift from q (`lift`) or, reversed, its descent onto q, holding the
   // object as the scene is set; then the held object at full size at the top (TRANSFER's free

@@ -10,7 +10,7 @@
 namespace sast {
 
 using motion_detail::describe;
-using motion_detail::fail;
+using motion_detail::failStraight;
 
 namespace {
 
@@ -65,7 +65,12 @@ double MotionPlanner::Impl::deviation(const JointVector& q, const Pose& origin,
 
 std::optional<JointPath> MotionPlanner::Impl::straight(const JointVector& q0,
                                                        const Eigen::Vector3d& offset,
-                                                       const char* what, MotionFailure* why) {
+                                                       StraightSegment segment,
+                                                       MotionFailure* why) {
+  const char* what = straightSegmentName(segment);
+  const auto failed = [&](StraightCause cause, std::string reason) {
+    return failStraight(why, segment, cause, std::move(reason));
+  };
   const Pose origin = tcpPose(q0);
   const int n = static_cast<int>(stepsUp(offset.norm() / params.straight_step - 1e-9));
   JointPath path{q0};
@@ -75,30 +80,30 @@ std::optional<JointPath> MotionPlanner::Impl::straight(const JointVector& q0,
     const std::optional<JointVector> q = localIk(path.back(), target);
     const std::string at = std::string(what) + " at " + std::to_string(offset.norm() * i / n) +
                            " m of " + std::to_string(offset.norm()) + " m";
-    if (!q) return fail(why, MotionStatus::StraightInfeasible, "no IK along the " + at);
+    if (!q) return failed(StraightCause::NoIk, "no IK along the " + at);
     if (!robot.withinLimits(*q)) {
       Eigen::Index joint = 0;
       (q->cwiseMax(robot.lowerLimits()).cwiseMin(robot.upperLimits()) - *q)
           .cwiseAbs()
           .maxCoeff(&joint);
-      return fail(why, MotionStatus::StraightInfeasible,
-                  "the " + at + " takes " + robot.jointNames()[static_cast<std::size_t>(joint)] +
-                      " out of its limits: " + describe(*q));
+      return failed(StraightCause::JointLimits,
+                    "the " + at + " takes " + robot.jointNames()[static_cast<std::size_t>(joint)] +
+                        " out of its limits: " + describe(*q));
     }
     if ((*q - path.back()).cwiseAbs().maxCoeff() > params.waypoint_step)
-      return fail(why, MotionStatus::StraightInfeasible, "IK jumps along the " + at);
+      return failed(StraightCause::IkJump, "IK jumps along the " + at);
     if (deviation(0.5 * (*q + path.back()), origin, offset) > params.straight_tolerance)
-      return fail(why, MotionStatus::StraightInfeasible, "the TCP leaves the line along the " + at);
+      return failed(StraightCause::OffTheLine, "the TCP leaves the line along the " + at);
     path.push_back(*q);
   }
   std::string pair;
   if (!pathValid(path, &pair))
-    return fail(why, MotionStatus::StraightInfeasible,
-                std::string("the ") + what + " collides: " + pair);
+    return failed(StraightCause::Collision, std::string("the ") + what + " collides: " + pair);
   return path;
 }
 
 std::optional<JointPath> MotionPlanner::Impl::clearAtEnd(std::optional<JointPath> path,
+                                                         StraightSegment segment,
                                                          const std::string& where,
                                                          MotionFailure* why) {
   if (!path) return std::nullopt;
@@ -107,24 +112,25 @@ std::optional<JointPath> MotionPlanner::Impl::clearAtEnd(std::optional<JointPath
   const bool clear = scene.valid(path->back(), &pair);
   setFreePart(false);
   if (!clear)
-    return fail(why, MotionStatus::StraightInfeasible,
-                where + " the hand or the held object collides or is within the transfer " +
-                    "clearance: " + pair);
+    return failStraight(why, segment, StraightCause::Collision,
+                        where + " the hand or the held object collides or is within the " +
+                            "transfer clearance: " + pair);
   return path;
 }
 
 std::optional<JointPath> MotionPlanner::Impl::liftSegment(const JointVector& q, bool lift,
                                                           MotionFailure* why) {
-  return clearAtEnd(
-      straight(q, Eigen::Vector3d::UnitZ() * params.lift_distance, lift ? "lift" : "descent", why),
-      lift ? "after the lift" : "before the descent", why);
+  const StraightSegment segment = lift ? StraightSegment::Lift : StraightSegment::Descent;
+  return clearAtEnd(straight(q, Eigen::Vector3d::UnitZ() * params.lift_distance, segment, why),
+                    segment, lift ? "after the lift" : "before the descent", why);
 }
 
 std::optional<JointPath> MotionPlanner::Impl::retreatSegment(const JointVector& q, bool approach,
                                                              MotionFailure* why) {
-  return clearAtEnd(straight(q, -params.approach_distance * tcpPose(q).linear().col(2),
-                             approach ? "approach" : "retreat", why),
-                    approach ? "before the approach" : "after the retreat", why);
+  const StraightSegment segment = approach ? StraightSegment::Approach : StraightSegment::Retreat;
+  return clearAtEnd(
+      straight(q, -params.approach_distance * tcpPose(q).linear().col(2), segment, why), segment,
+      approach ? "before the approach" : "after the retreat", why);
 }
 
 }  // namespace sast
