@@ -299,10 +299,59 @@ void bindPlanner(py::module_& m) {
       .readonly("start_tree", &SastProgress::start_tree)
       .readonly("goal_tree", &SastProgress::goal_tree);
 
+  py::enum_<MotionStatus>(m, "MotionStatus", "Why a motion query gave no result.")
+      .value("Ok", MotionStatus::Ok)
+      .value("OutOfLimits", MotionStatus::OutOfLimits)
+      .value("StartInCollision", MotionStatus::StartInCollision)
+      .value("GoalInCollision", MotionStatus::GoalInCollision)
+      .value("Timeout", MotionStatus::Timeout)
+      .value("NoGrasp", MotionStatus::NoGrasp)
+      .value("Unreachable", MotionStatus::Unreachable)
+      .value("GraspInCollision", MotionStatus::GraspInCollision)
+      .value("StraightInfeasible", MotionStatus::StraightInfeasible)
+      .value("PlannerError", MotionStatus::PlannerError)
+      .value("Stopped", MotionStatus::Stopped);
+  py::enum_<StraightSegment>(m, "StraightSegment", "The straight segment a motion failed on.")
+      .value("None_", StraightSegment::None)
+      .value("Approach", StraightSegment::Approach)
+      .value("Retreat", StraightSegment::Retreat)
+      .value("Lift", StraightSegment::Lift)
+      .value("Descent", StraightSegment::Descent);
+  py::enum_<StraightCause>(m, "StraightCause", "Why a straight segment failed.")
+      .value("None_", StraightCause::None)
+      .value("NoIk", StraightCause::NoIk)
+      .value("JointLimits", StraightCause::JointLimits)
+      .value("IkJump", StraightCause::IkJump)
+      .value("OffTheLine", StraightCause::OffTheLine)
+      .value("Collision", StraightCause::Collision);
+  py::class_<MotionFailure> motion_failure(m, "MotionFailure",
+                                           "The outcome of a failed motion query.");
+  Fields<MotionFailure>(motion_failure, "MotionFailure")
+      .readonly("status", &MotionFailure::status)
+      .readonly("reason", &MotionFailure::reason, "one line")
+      .readonly("segment", &MotionFailure::segment, "StraightInfeasible: which segment")
+      .readonly("cause", &MotionFailure::cause, "StraightInfeasible: why");
+  py::enum_<SastCheck>(m, "SastCheck", "The check or query a run that is not Solved failed on.")
+      .value("None_", SastCheck::None)
+      .value("Collision", SastCheck::Collision)
+      .value("Stability", SastCheck::Stability)
+      .value("JointLimits", SastCheck::JointLimits)
+      .value("Transit", SastCheck::Transit)
+      .value("Transfer", SastCheck::Transfer);
+  py::class_<SastFailure> failure(
+      m, "SastFailure", "Why a run is not Solved, as values (SastResult.reason in words).");
+  Fields<SastFailure>(failure, "SastFailure")
+      .readonly("check", &SastFailure::check)
+      .readonly("step", &SastFailure::step, "Transit / Transfer: the plan step (from 0)")
+      .readonly("objects", &SastFailure::objects, "the bodies or object involved")
+      .readonly("amount", &SastFailure::amount, "m: collision depth or displacement")
+      .readonly("motion", &SastFailure::motion, "Transit / Transfer: the motion planner's failure");
+
   py::class_<SastResult> result(m, "SastResult", "The outcome of Sast.solve().");
   Fields<SastResult>(result, "SastResult")
       .readonly("status", &SastResult::status)
       .readonly("reason", &SastResult::reason, "why it is not Solved (empty when Solved)")
+      .readonly("failure", &SastResult::failure, "the same as values (SastFailure)")
       .readonly("plan", &SastResult::plan,
                 "complete when Solved; its stats are filled in every case")
       .readonly("profile", &SastResult::profile);

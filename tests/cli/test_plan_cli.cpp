@@ -162,6 +162,54 @@ TEST_F(PlanCli, ThePlanFileRecordsTheVersionAndEveryParameterOfTheRun) {
   EXPECT_EQ(r.size(), runParameters(SastParams{}).size() + runParameters(TimingParams{}).size());
 }
 
+TEST_F(PlanCli, SetChangesAnyParameterByItsPlanFileKey) {
+  const std::string plan_file = path("plan.json");
+  ASSERT_EQ(plan(kData +
+                 "swap2.yaml --seed 3 --set motion.transit_timeout=2 --set "
+                 "sampler.orientation=uniform --set simplify.attempts=3 --set "
+                 "timing.gripper_time=0.3 --set simplify.motion.shortcut=false -o " +
+                 plan_file),
+            0)
+      << out << stderrText();
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  const Plan p = loadPlan(plan_file, problem);
+  const ValidationResult verdict = validatePlan(problem, p);
+  ASSERT_TRUE(verdict.valid) << verdict.message;
+  const std::map<std::string, ParameterValue> m(p.parameters.begin(), p.parameters.end());
+  EXPECT_EQ(m.at("motion.transit_timeout"), ParameterValue(2.0));
+  EXPECT_EQ(m.at("simplify.motion.transit_timeout"), ParameterValue(2.0));  // the search's
+  EXPECT_EQ(m.at("sampler.orientation"), ParameterValue(std::string("uniform")));
+  EXPECT_EQ(m.at("simplify.attempts"), ParameterValue(std::int64_t{3}));
+  EXPECT_EQ(m.at("simplify.motion.shortcut"), ParameterValue(false));
+  EXPECT_EQ(m.at("motion.shortcut"), ParameterValue(true));
+  EXPECT_EQ(m.at("timing.gripper_time"), ParameterValue(0.3));
+
+  // An unknown key, a value out of range or not of its kind: exit 2 naming the key, no plan.
+  fs::remove(plan_file);
+  for (const auto& [set, says] : std::vector<std::pair<std::string, std::string>>{
+           {"motion.nothing=1", "motion.nothing: no such parameter"},
+           {"sampler.threads=0", "sampler.threads: 0 is outside the valid range [1, 64]"},
+           {"motion.shortcut=maybe", "motion.shortcut: 'maybe' is not true, false, 1 or 0"},
+           {"time_limit", "'time_limit' is not KEY=VALUE"}}) {
+    EXPECT_EQ(plan(kData + "swap2.yaml --set " + set + " -o " + plan_file), 2) << set;
+    EXPECT_NE(stderrText().find(says), std::string::npos) << stderrText();
+    EXPECT_FALSE(fs::exists(plan_file));
+  }
+}
+
+TEST_F(PlanCli, ParamsListsEveryKeyWithItsDefaultAndRange) {
+  const std::string out_file = path("params.txt");
+  ASSERT_EQ(std::system((std::string(SAST_EXECUTABLE) + " params >" + out_file).c_str()), 0);
+  std::stringstream ss;
+  ss << std::ifstream(out_file).rdbuf();
+  const std::string text = ss.str();
+  for (const auto& [key, value] : runParameters(SastParams{}))
+    EXPECT_NE(text.find(key + "\n"), std::string::npos) << key;
+  EXPECT_NE(text.find("simplify.aside_draws\n"), std::string::npos);
+  EXPECT_NE(text.find("timing.velocity_scale\n"), std::string::npos);
+  EXPECT_NE(text.find("default 300, valid: [0.001, 1e+06] s"), std::string::npos) << text;
+}
+
 TEST_F(PlanCli, JsonSummarisesTheRunAndQuietKeepsStderrEmpty) {
   const std::string plan_file = path("plan.json");
   ASSERT_EQ(plan(kData + "swap2.yaml --seed 1 --threads 1 --json -q -o " + plan_file), 0) << out;

@@ -136,6 +136,26 @@ TEST(Sast, WithoutMotionChecksPlansTheMotionsAfterwards) {
   if (result.status == SastStatus::Solved) expectValidPlan(problem, result.plan);
 }
 
+TEST(Sast, ASecondSolveIsASearchOfItsOwn) {
+  // Each call reseeds every stream and counts for itself: the same plan and the same statistics.
+  const Problem problem = loadProblem(kData + "swap2.yaml");
+  Sast planner(problem, testParams(1, 120));
+  const SastResult first = planner.solve();
+  const SastResult second = planner.solve();
+  ASSERT_EQ(first.status, SastStatus::Solved) << first.reason;
+  ASSERT_EQ(second.status, SastStatus::Solved) << second.reason;
+  expectValidPlan(problem, second.plan);
+  ASSERT_EQ(first.plan.steps.size(), second.plan.steps.size());
+  for (std::size_t k = 0; k < first.plan.steps.size(); ++k) {
+    EXPECT_EQ(first.plan.steps[k].object, second.plan.steps[k].object);
+    EXPECT_EQ(first.plan.steps[k].transfer, second.plan.steps[k].transfer);
+  }
+  EXPECT_EQ(first.plan.stats.nodes, second.plan.stats.nodes);
+  EXPECT_EQ(first.plan.stats.motion_plans, second.plan.stats.motion_plans);
+  EXPECT_EQ(first.profile.moves, second.profile.moves);
+  EXPECT_EQ(first.profile.samples, second.profile.samples);
+}
+
 TEST(Sast, InvalidStartIsReportedBeforeAnySearch) {
   const Problem base = loadProblem(kData + "swap2.yaml");
   Problem::Data overlapping = base.data();
@@ -146,6 +166,9 @@ TEST(Sast, InvalidStartIsReportedBeforeAnySearch) {
   EXPECT_EQ(result.status, SastStatus::InvalidStart);
   EXPECT_NE(result.reason.find("c0"), std::string::npos) << result.reason;
   EXPECT_NE(result.reason.find("c1"), std::string::npos) << result.reason;
+  EXPECT_EQ(result.failure.check, SastCheck::Collision);
+  EXPECT_EQ(result.failure.objects.size(), 2u);
+  EXPECT_GT(result.failure.amount, 0);
   EXPECT_FALSE(result.plan.solved);
   EXPECT_TRUE(result.plan.steps.empty());
   EXPECT_EQ(result.plan.stats.nodes, 0);
@@ -162,6 +185,8 @@ TEST(Sast, FloatingGoalCubeIsAnInvalidGoal) {
   EXPECT_EQ(result.status, SastStatus::InvalidGoal);
   EXPECT_NE(result.reason.find("not stable"), std::string::npos) << result.reason;
   EXPECT_NE(result.reason.find("c0"), std::string::npos) << result.reason;
+  EXPECT_EQ(result.failure.check, SastCheck::Stability);
+  EXPECT_EQ(result.failure.objects, std::vector<std::string>{"c0"});
   EXPECT_EQ(result.plan.stats.nodes, 0);
 }
 

@@ -41,31 +41,17 @@ ompl::base::PlannerStatus::StatusType omplStatus(SastStatus status) {
 
 std::string boolean(bool value) { return value ? "1" : "0"; }
 
-/// The category of a MotionsInfeasible reason (Sast::planMotions: "step K (NAME): no QUERY
-/// ...: STATUS: REASON"), in the vocabulary of the motion planner's reasons (docs/motion.md):
-/// "QUERY STATUS", and for StraightInfeasible the segment and the cause.
-std::string failureCategory(const std::string& reason) {
-  const std::string query =
-      reason.find("no TRANSFER") != std::string::npos ? "TRANSFER" : "TRANSIT";
-  const std::size_t status_at = reason.find(": ", reason.find("configuration"));
-  if (status_at == std::string::npos) return query;
-  const std::size_t status_end = reason.find(':', status_at + 2);
-  const std::string status = reason.substr(status_at + 2, status_end - status_at - 2);
-  std::string category = query + " " + status;
-  if (status != motionStatusName(MotionStatus::StraightInfeasible)) return category;
-  const std::string detail = reason.substr(status_end);
-  for (const char* segment : {"approach", "retreat", "lift", "descent"})
-    if (detail.find(segment) != std::string::npos) {
-      category += std::string(": ") + segment;
-      break;
-    }
-  const std::pair<const char*, const char*> causes[] = {{"out of its limits", "joint limits"},
-                                                        {"collides", "collision"},
-                                                        {"IK jumps", "IK jump"},
-                                                        {"no IK", "no IK"},
-                                                        {"leaves the line", "off the line"}};
-  for (const auto& [text, cause] : causes)
-    if (detail.find(text) != std::string::npos) return category + " " + cause;
+/// The category of a MotionsInfeasible failure, in the vocabulary of the motion planner's
+/// reasons (docs/motion.md): "QUERY STATUS", and for StraightInfeasible the segment and the
+/// cause ("TRANSFER StraightInfeasible: lift collision").
+std::string failureCategory(const SastFailure& f) {
+  std::string category = std::string(f.check == SastCheck::Transfer ? "TRANSFER" : "TRANSIT") +
+                         " " + motionStatusName(f.motion.status);
+  if (f.motion.status != MotionStatus::StraightInfeasible) return category;
+  if (f.motion.segment != StraightSegment::None)
+    category += std::string(": ") + straightSegmentName(f.motion.segment);
+  if (f.motion.cause != StraightCause::None)
+    category += std::string(" ") + straightCauseName(f.motion.cause);
   return category;
 }
 
@@ -227,7 +213,7 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
                    (!checks && result.status == SastStatus::MotionsInfeasible);
         r.feasible = result.status == SastStatus::Solved;
         if (result.status == SastStatus::MotionsInfeasible)
-          r.first_failure = failureCategory(result.reason);
+          r.first_failure = failureCategory(result.failure);
         r.stats = result.plan.stats;
         r.profile = profileTimes(result.profile);
         p.runs.push_back(std::move(r));

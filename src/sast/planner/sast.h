@@ -3,14 +3,10 @@
 // Reconfiguration with Simulation-Derived Feasible Actions", ICRA 2023. Algorithms 1-3.
 #pragma once
 
-#include <ompl/base/PlannerTerminationCondition.h>
-
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <memory>
 #include <optional>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,7 +15,7 @@
 #include "sast/core/problem.h"
 #include "sast/motion/motion_planner.h"
 #include "sast/planner/sampler.h"
-#include "sast/planner/tree.h"
+#include "sast/planner/search.h"
 #include "sast/sim/simulator.h"
 
 namespace sast {
@@ -130,25 +126,50 @@ struct SastProgress {
   std::size_t goal_tree = 0;   ///< vertices of the tree rooted at the goal
 };
 
+/// The check or query a run that is not Solved failed on.
+enum class SastCheck {
+  None,         ///< Solved, Timeout, Interrupted
+  Collision,    ///< InvalidStart / InvalidGoal: two bodies of the arrangement intersect
+  Stability,    ///< InvalidStart / InvalidGoal: an object of the arrangement moves
+  JointLimits,  ///< InvalidStart: robot.start is outside the joint limits
+  Transit,      ///< MotionsInfeasible: no TRANSIT to a step's pick configuration
+  Transfer,     ///< MotionsInfeasible: no TRANSFER to a step's place configuration
+};
+
+/// The name of a check ("collision", "transit", ...; "" for None).
+const char* checkName(SastCheck check);
+
+/// Why a run is not Solved, as values (SastResult::reason says the same in one line).
+struct SastFailure {
+  SastCheck check = SastCheck::None;
+  int step = -1;  ///< Transit / Transfer: the plan step (from 0) whose motion failed
+  /// Collision: the two bodies; Stability: the object that moves; Transit / Transfer: the step's
+  std::vector<std::string> objects;
+  double amount = 0;     ///< m: Collision: the depth; Stability: the displacement
+  MotionFailure motion;  ///< Transit / Transfer: the motion planner's status, reason, segment
+};
+
 /// The outcome of Sast::solve(): a value, never an exception for an unsolved problem.
 struct SastResult {
   SastStatus status = SastStatus::Timeout;
-  std::string reason;  ///< one line: why it is not Solved (empty when Solved)
-  Plan plan;           ///< complete when status == Solved; stats filled in every case
+  std::string reason;   ///< one line: why it is not Solved (empty when Solved)
+  SastFailure failure;  ///< the same as values
+  Plan plan;            ///< complete when status == Solved; stats filled in every case
   SastProfile profile;
 };
 
 /// SAST (Algorithm 1): two arrangement trees, T_a rooted at the start and T_b at the goal, grown
 /// towards sampled stable arrangements by Extend (Algorithm 3) and joined by Connect
-/// (Algorithm 2). Collision and stability come from an embedded Simulator, TRANSIT / TRANSFER
-/// from a MotionPlanner; both live on the calling thread, samples come from a thread pool.
+/// (Algorithm 2): a Search (planner/search.h) whose checks are an embedded Simulator and a
+/// MotionPlanner, both on the calling thread; samples come from a thread pool. Each solve() is
+/// a search of its own: its trees, random streams (reseeded from params.seed), statistics and
+/// termination condition are those of that call alone.
 class Sast {
  public:
   /// Throws InputError when the robot cannot be built from the problem or a parameter is outside
-  /// its range (Described<SastParams>). Keeps its own copy of
-  /// the problem. Every random generator of the run (the sampler threads', Extend's, OMPL's in
-  /// the motion planner) is seeded from params.seed: with one sampler thread, the same seed
-  /// gives the same search.
+  /// its range (Described<SastParams>). Keeps its own copy of the problem. Every random
+  /// generator of a run (the sampler's, Extend's, OMPL's in the motion planner) is seeded from
+  /// params.seed: with one sampler thread, the same seed gives the same search, in every call.
   Sast(const Problem& problem, SastParams params = {});
   ~Sast();
   Sast(const Sast&) = delete;
@@ -162,74 +183,18 @@ class Sast {
   SastResult solve(const std::atomic<bool>* interrupt = nullptr, ProgressFn progress = {});
 
  private:
-  /// connectTarget of Algorithm 3: vertex α' of the other tree, to be joined when reached.
-  struct ConnectTarget {
-    const ArrangementTree& tree;
-    int vertex;
-  };
-  /// The edge Extend found from vertex `from` of `tree` to the ConnectTarget's vertex α', and
-  /// the TRANSIT in α' from q' to PrecedingConf(α') that joins the two trees.
-  struct Connection {
-    const ArrangementTree* tree = nullptr;
-    int from = -1;
-    int target = -1;
-    TreeEdge edge;
-    JointPath link;    ///< empty when α' has no PrecedingConf or motions are not checked
-    Arrangement next;  ///< α_cur with the edge's object moved: α' up to the objects' symmetries
-  };
-  /// How Extend ended, as the GrowState of OMPL's RRTConnect.
-  enum class ExtendStatus {
-    Trapped,   ///< no object moved: the last vertex is the one Extend started from
-    Advanced,  ///< at least one edge was added
-    Reached,   ///< the ConnectTarget was joined: `connection` holds the joining edge
-  };
-  struct ExtendResult {
-    ExtendStatus status;
-    int vertex;  ///< α_cur at the end: the last vertex reached in the extended tree
-    std::optional<Connection> connection;
-  };
-  /// The outcome of moving one object (Algorithm 3, lines 5-12).
-  enum class MoveOutcome { Edge, Collides, Unstable, NoGrasp, NoIk, NoStraight, NoMotion, Stopped };
-  struct Move {
-    MoveOutcome outcome;
-    TreeEdge edge;   ///< outcome == Edge: (q, o, q') with its motions
-    JointPath link;  ///< outcome == Edge and connecting: TRANSIT(α_next, q', q'_next)
-  };
-
-  std::optional<std::string> invalidity(const Arrangement& a);
-  ExtendResult extend(ArrangementTree& tree, int from, const Arrangement& target,
-                      const std::optional<ConnectTarget>& connect_target);
-  Move moveObject(ArrangementTree& tree, int cur, int o, const Arrangement& next,
-                  const std::optional<JointVector>& q_next);
-  void count(MoveOutcome outcome);
-  bool planEdgeMotions(const Arrangement& cur, const Arrangement& next,
-                       const std::optional<JointVector>& q_prev,
-                       const std::optional<JointVector>& q_next, TreeEdge& e, JointPath& link);
-  std::optional<Connection> connect(ArrangementTree& tree, const ArrangementTree& other,
-                                    int target_vertex);
-  bool stableMove(ArrangementTree& tree, int cur, int o, const Arrangement& next);
-  /// The pick and place configurations of a plan step, in the direction of execution.
-  struct StepEnds {
-    JointVector pick, place;
-  };
-  Plan path(const ArrangementTree& start_tree, const ArrangementTree& goal_tree,
-            const Connection& c, std::vector<StepEnds>& ends) const;
-  std::optional<std::string> planMotions(Plan& plan, const std::vector<StepEnds>& ends,
-                                         const JointVector& q_start);
-  void reportProgress();
+  /// Why `a` is not a valid arrangement (collision or stability), or nullopt.
+  std::optional<std::pair<std::string, SastFailure>> invalidity(const Arrangement& a);
+  /// --no-motion-checks: the TRANSIT and TRANSFER of every step planned afterwards, in the order
+  /// of execution between the search's grasp configurations; the failure, or nullopt.
+  std::optional<std::pair<std::string, SastFailure>> planMotions(
+      Plan& plan, const std::vector<Search::StepEnds>& ends, const JointVector& q_start);
 
   const Problem problem_;
   const std::vector<Symmetry> symmetries_;  ///< problem_.symmetries()
-  SastParams params_;
+  const SastParams params_;
   Simulator sim_;
   MotionPlanner motion_;
-  std::mt19937_64 rng_;
-  // State of the current solve() call.
-  std::unique_ptr<ompl::base::PlannerTerminationCondition> ptc_;
-  std::unique_ptr<ArrangementTree> start_tree_, goal_tree_;
-  ProgressFn progress_;
-  double started_ = 0;
-  SastProfile profile_;
 };
 
 }  // namespace sast
