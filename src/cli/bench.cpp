@@ -11,7 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/terminal.h"
-#include "sast/bench/benchmark.h"
+#include "sast/experiments/benchmark.h"
 #include "sast/core/error.h"
 #include "sast/io/file_io.h"
 #include "sast/io/problem_io.h"

@@ -5,7 +5,7 @@
 # include in the wrong direction (sim including planner, say) therefore fails to compile.
 #
 #   core <- problems, robot, sim;  robot, sim <- motion;  motion, sim <- planner;
-#   io (core), viewer (io, robot), validate (robot, sim), bench (planner, problems, io, validate)
+#   io (core), viewer (io, robot), validate (robot, sim), experiments (planner, problems, io, validate)
 #   above (docs/architecture.md). viewer, the HTML replay, is the one target whose files are in
 #   another's folder (io's: src/sast/io/CMakeLists.txt).
 include(GNUInstallDirs)
@@ -38,12 +38,12 @@ add_subdirectory(motion)
 add_subdirectory(planner)
 add_subdirectory(io)
 add_subdirectory(validate)
-add_subdirectory(bench)
+add_subdirectory(experiments)
 
 add_library(sast INTERFACE)
 add_library(sast::sast ALIAS sast)
 target_link_libraries(sast INTERFACE sast::core sast::problems sast::robot sast::sim sast::motion
-                                     sast::planner sast::io sast::viewer sast::validate sast::bench)
+                                     sast::planner sast::io sast::viewer sast::validate sast::experiments)
 set_target_properties(sast PROPERTIES EXPORT_NAME sast)
 install(TARGETS sast EXPORT sastTargets)
 

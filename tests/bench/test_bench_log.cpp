@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sast/bench/bench_log.h"
+#include "sast/experiments/bench_log.h"
 #include "sast/core/error.h"
 #include "sast/io/file_io.h"
 #include "support/bench_db.h"

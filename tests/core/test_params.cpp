@@ -11,7 +11,7 @@
 #include <string>
 #include <type_traits>
 
-#include "sast/bench/benchmark.h"
+#include "sast/experiments/benchmark.h"
 #include "sast/core/params.h"
 #include "sast/io/trajectory_io.h"
 #include "sast/motion/trajectory.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "sast/bench/benchmark.h"
+#include "sast/experiments/benchmark.h"
 
 #include <fmt/format.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Writing OMPL's benchmark log (bench_log.h).
-#include "sast/bench/bench_log.h"
+#include "sast/experiments/bench_log.h"
 
 #include <ompl/tools/benchmark/MachineSpecs.h>
 #include <ompl/util/String.h>
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <thread>
 
-#include "sast/bench/bench_log_keys.h"
+#include "sast/experiments/bench_log_keys.h"
 
 namespace sast {
 

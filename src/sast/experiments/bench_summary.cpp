@@ -9,7 +9,7 @@
 #include <cmath>
 #include <functional>
 
-#include "sast/bench/bench_log.h"
+#include "sast/experiments/bench_log.h"
 
 namespace sast {
 

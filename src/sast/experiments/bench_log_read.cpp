@@ -10,8 +10,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "sast/bench/bench_log.h"
-#include "sast/bench/bench_log_keys.h"
+#include "sast/experiments/bench_log.h"
+#include "sast/experiments/bench_log_keys.h"
 #include "sast/core/error.h"
 #include "sast/planner/sast.h"
 

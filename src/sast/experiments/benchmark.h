@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sast/bench/bench_log.h"
+#include "sast/experiments/bench_log.h"
 #include "sast/core/params.h"
 #include "sast/core/problem.h"
 #include "sast/planner/sast.h"
