@@ -587,9 +587,7 @@ void bindLog(py::module_& m) {
 }
 
 void bindView(py::module_& m) {
-  Params<HtmlViewParams>(m, "HtmlViewParams", "How the HTML replay samples a plan's motions.")
-      .field("max_joint_step", &HtmlViewParams::max_joint_step,
-             "rad: largest joint motion between two frames of the animation");
+  Params<HtmlViewParams>(m, "HtmlViewParams", "How the HTML replay samples a plan's motions.");
   m.def("html_view_available", &htmlViewAvailable,
         "False in a build without the viewer (-DSAST_WITH_VIEWER=OFF): html_view() and "
         "save_html_view() then raise InputError.");

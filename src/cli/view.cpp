@@ -23,10 +23,7 @@ void addView(CLI::App& app, int& status) {
   cmd->add_option("PROBLEM", *problem_path, "problem file (YAML)")->required();
   cmd->add_option("PLAN", *plan_path, "plan file (JSON); without it: start and goal only");
   cmd->add_option("-o,--output", *output, "HTML file to write")->required();
-  cmd->add_option("--max-joint-step", params->max_joint_step,
-                  "largest joint motion (rad) between two frames of the animation")
-      ->capture_default_str()
-      ->check(inRange(HtmlViewParams::kMinMaxJointStep, HtmlViewParams::kMaxMaxJointStep, " rad"));
+  addParamOption(cmd, *params, "max_joint_step");
   cmd->callback([=, &status] {
     checkOutputPath(*output, "--output");
     const Problem problem = loadProblem(*problem_path);

@@ -11,8 +11,9 @@
 #include <string>
 #include <type_traits>
 
-#include "sast/experiments/benchmark.h"
 #include "sast/core/params.h"
+#include "sast/experiments/benchmark.h"
+#include "sast/io/html_view.h"
 #include "sast/io/trajectory_io.h"
 #include "sast/motion/trajectory.h"
 #include "sast/planner/sast.h"
@@ -46,6 +47,7 @@ TEST(Described, EveryFieldOfEveryParameterStruct) {
   expectDescribed<ValidateParams>();
   expectDescribed<TrajectoryExportParams>();
   expectDescribed<BenchParams>();
+  expectDescribed<HtmlViewParams>();
 }
 
 /// Every number of S at both ends of its range is valid, and just past either end (and NaN for
@@ -89,6 +91,7 @@ TEST(Described, RangeEndsAcceptedAndJustPastRefused) {
   expectRangeEnds<ValidateParams>();
   expectRangeEnds<TrajectoryExportParams>();
   expectRangeEnds<BenchParams>();
+  expectRangeEnds<HtmlViewParams>();
 }
 
 TEST(Described, CheckParamsNamesTheKeyTheValueAndTheRange) {

@@ -275,8 +275,7 @@ std::string htmlEscape(const std::string& s) {
 }  // namespace
 
 std::string sceneJson(const Problem& problem, const Plan* plan, const HtmlViewParams& params) {
-  requireInRange(params.max_joint_step, HtmlViewParams::kMinMaxJointStep,
-                 HtmlViewParams::kMaxMaxJointStep, "--max-joint-step", " rad");
+  checkParams(params, "view parameters");
   json scene = {{"format", "sast-view/1"}, {"problem", problem.name()}};
   json& obstacles = scene["obstacles"] = json::array();
   for (const Obstacle& o : problem.obstacles()) {

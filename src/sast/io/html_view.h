@@ -6,22 +6,32 @@
 #include <cstddef>
 #include <string>
 
+#include "sast/core/params.h"
 #include "sast/core/plan.h"
 #include "sast/core/problem.h"
 
 namespace sast {
 
-/// How the replay samples a plan's motions.
+/// How the replay samples a plan's motions; described once, in Described<HtmlViewParams>.
 struct HtmlViewParams {
-  /// rad: each TRANSIT/TRANSFER segment between two waypoints is split (linearly in joint space,
-  /// the motion the plan stands for) so that no joint moves more than this from frame to frame.
   double max_joint_step = 0.05;
 
-  static constexpr double kMinMaxJointStep = 1e-3;  ///< rad, valid range of max_joint_step
-  static constexpr double kMaxMaxJointStep = 1.0;   ///< rad
   /// The most frames a replay may have (about 1.5 kB each for the Panda); a plan that needs more
   /// at max_joint_step is an InputError that says so.
   static constexpr std::size_t kMaxFrames = 100000;
+};
+
+template <>
+struct Described<HtmlViewParams> {
+  static constexpr const char* name = "HtmlViewParams";
+  template <class V>
+  static void fields(V& v) {
+    // Each TRANSIT/TRANSFER segment between two waypoints is split linearly in joint space (the
+    // motion the plan stands for).
+    v(&HtmlViewParams::max_joint_step,
+      ParamInfo("max_joint_step", "rad", 1e-3, 1,
+                "largest joint motion between two frames of the animation"));
+  }
 };
 
 /// The viewer's scene data as JSON, format "sast-view/1":
