@@ -11,8 +11,8 @@
 
 #include "cli/commands.h"
 #include "cli/terminal.h"
-#include "sast/experiments/benchmark.h"
 #include "sast/core/error.h"
+#include "sast/experiments/benchmark.h"
 #include "sast/io/file_io.h"
 #include "sast/io/problem_io.h"
 #include "sast/problems/generators.h"

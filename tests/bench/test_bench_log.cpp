@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "sast/experiments/bench_log.h"
 #include "sast/core/error.h"
+#include "sast/experiments/bench_log.h"
 #include "sast/io/file_io.h"
 #include "support/bench_db.h"
 #include "support/run_sast.h"

@@ -10,9 +10,9 @@
 #include <iomanip>
 #include <sstream>
 
+#include "sast/core/error.h"
 #include "sast/experiments/bench_log.h"
 #include "sast/experiments/bench_log_keys.h"
-#include "sast/core/error.h"
 #include "sast/planner/sast.h"
 
 namespace sast {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "sast/experiments/bench_log.h"
 #include "sast/core/params.h"
 #include "sast/core/problem.h"
+#include "sast/experiments/bench_log.h"
 #include "sast/planner/sast.h"
 #include "sast/problems/generators.h"
 
