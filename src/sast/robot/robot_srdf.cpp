@@ -5,6 +5,7 @@
 #include <dart/collision/CollisionFilter.hpp>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/Skeleton.hpp>
+#include <filesystem>
 
 #include "sast/core/error.h"
 #include "sast/robot/robot.h"
@@ -33,6 +34,9 @@ Robot::neverCollidingPairs() const {
 void Robot::readSrdf() {
   if (spec_.srdf.empty()) return;
   const std::string where = "robot.srdf: " + spec_.srdf + ": ";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(spec_.srdf, ec))  // opening a FIFO would block
+    throw InputError(where + "not a regular file");
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(spec_.srdf.c_str()) != tinyxml2::XML_SUCCESS)
     throw InputError(where + "cannot read it as XML (" +
