@@ -227,6 +227,16 @@ TEST(ProblemIo, ValuesOutsideTheirRanges) {
         "physics.displacement_tolerance");
   range("friction: 0.8", "friction: 1e9", "physics.friction");
   range("friction: 0.8", "friction: -0.1", "physics.friction");
+  // Issue 33: the lower ends DART cannot run (the replay's LCP NaN; a resting cube unstable).
+  for (const char* low : {"0", "1e-12", "1e-6", "0.001", "0.0099"})
+    range("friction: 0.8", std::string("friction: ") + low, "physics.friction");
+  range("displacement_tolerance: 0.005", "displacement_tolerance: 1e-6",
+        "physics.displacement_tolerance");
+  range("displacement_tolerance: 0.005", "displacement_tolerance: 0.00099",
+        "physics.displacement_tolerance");
+  EXPECT_NO_THROW(parseProblem(edited("friction: 0.8", "friction: 0.01"), "x.yaml"));
+  EXPECT_NO_THROW(parseProblem(
+      edited("displacement_tolerance: 0.005", "displacement_tolerance: 0.001"), "x.yaml"));
   range("xyz: [0.5, 0.0, 0.025]", "xyz: [0.5, 0.0, 1e300]", "start.c0.xyz");
   range("xyz: [0.5, 0.0, 0.125]", "xyz: [1e15, 0.0, 0.125]", "goal.c0.xyz");
   range("pose: {xyz: [0.5, 0, -0.05]}", "pose: {xyz: [0.5, 0, -101]}", "obstacles[0].pose.xyz");

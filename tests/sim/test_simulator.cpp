@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "sast/core/error.h"
+#include "sast/core/limits.h"
 #include "sast/problems/generators.h"
 #include "sast/sim/simulator.h"
 
@@ -40,6 +41,22 @@ TEST(Simulator, SixCubeStackIsStable) {
   EXPECT_TRUE(sim.stable(p.start(), &r));
   EXPECT_LT(r.displacement, 0.1 * p.physics().displacement_tolerance);
   EXPECT_EQ(sim.stabilityChecks(), 1u);
+}
+
+// The lowest documented displacement_tolerance and friction (docs/formats.md, issue 33: 1e-6 m
+// made a cube resting on the table unstable; friction 0.001 made the replay's LCP NaN): a cube
+// on the table and the 6-cube stack are stable at both.
+TEST(Simulator, RestingCubesAreStableAtTheLowestToleranceAndFriction) {
+  for (int n : {1, 6}) {
+    Problem::Data d = cubes(n).data();
+    d.physics.displacement_tolerance = limits::kMinDisplacementTolerance;
+    d.physics.friction = limits::kMinFriction;
+    const Problem p(d);
+    Simulator sim(p);
+    StabilityReport r;
+    EXPECT_TRUE(sim.stable(p.start(), &r)) << n << " cubes: " << r.displacement << " m";
+    RecordProperty("displacement_" + std::to_string(n), std::to_string(r.displacement));
+  }
 }
 
 TEST(Simulator, CubeHalfOffTheStackTopples) {

@@ -24,11 +24,15 @@ inline constexpr double kMaxMass = 1e3;          ///< kg
 inline constexpr double kMinTimeStep = 1e-4;     ///< s
 inline constexpr double kMaxTimeStep = 0.01;     ///< s
 inline constexpr double kMaxSettleTime = 10.0;   ///< s (and at least one time step)
-inline constexpr double kMinDisplacementTolerance = 1e-6;  ///< m
-inline constexpr double kMaxDisplacementTolerance = 1.0;   ///< m
-inline constexpr double kMaxFriction = 10.0;               ///< Coulomb coefficient, from 0
-inline constexpr double kMaxJointValue = 100.0;            ///< rad or m, |q| of robot.start
-inline constexpr double kMaxGripper = 1.0;  ///< m, gripper max_opening and finger_depth
+/// m: a cube resting on the table drifts ~0.1 mm while its contacts settle (1e-6 made it unstable)
+inline constexpr double kMinDisplacementTolerance = 1e-3;
+inline constexpr double kMaxDisplacementTolerance = 1.0;  ///< m
+/// Coulomb coefficient: at 0.001 and below (0 included) the replay of a generated plan made
+/// DART's LCP NaN and abort; 0.003 and up ran (journal/2026-12-24-reliability-three.md)
+inline constexpr double kMinFriction = 0.01;
+inline constexpr double kMaxFriction = 10.0;
+inline constexpr double kMaxJointValue = 100.0;  ///< rad or m, |q| of robot.start
+inline constexpr double kMaxGripper = 1.0;       ///< m, gripper max_opening and finger_depth
 inline constexpr std::size_t kMaxObjects = 1000;
 inline constexpr std::size_t kMaxObstacles = 1000;
 /// The most steps (simulator steps, interpolated states) one loop may count: far more than any

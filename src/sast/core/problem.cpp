@@ -144,7 +144,7 @@ Problem::Problem(Data data) : d_(std::move(data)) {
                  " s (from the time step)");
   requireInRange(p.displacement_tolerance, limits::kMinDisplacementTolerance,
                  limits::kMaxDisplacementTolerance, "physics.displacement_tolerance", " m");
-  requireInRange(p.friction, 0.0, limits::kMaxFriction, "physics.friction", "");
+  requireInRange(p.friction, limits::kMinFriction, limits::kMaxFriction, "physics.friction", "");
   for (int i = 0; i < 3; ++i) {
     requireInRange(d_.workspace.min[i], -limits::kMaxCoordinate, limits::kMaxCoordinate,
                    "workspace.min", " m");
