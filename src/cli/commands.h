@@ -21,7 +21,9 @@ enum Status : int {
   kMalformed = 2,      ///< unreadable or malformed input, bad arguments
   kNoPlan = 3,         ///< no plan within the time limit
   kInternal = 4,       ///< an internal error (a bug): not the user's input
+  kRejected = 5,       ///< `plan`: the plan found fails validation (a bug), not written
   kInterrupted = 130,  ///< `bench` stopped by Ctrl-C (SIGINT), after writing the runs done
+                       ///< (SIGTERM: 143, SIGHUP: 129, likewise)
 };
 
 /// `sast check PROBLEM`: are start and goal collision-free and stable?

@@ -19,6 +19,7 @@
 #include "sast/planner/parameters.h"
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
+#include "sast/validate/validator.h"
 
 namespace sast::cli {
 
@@ -42,10 +43,12 @@ struct PlanOptions {
 };
 
 /// `sast plan --json`: the run's summary as one JSON object (docs/formats.md).
+/// `rejected`: why the plan found failed validation (empty: it did not).
 nlohmann::json summaryJson(const PlanOptions& opts, const Problem& problem,
-                           const SastResult& result, std::uint64_t seed) {
+                           const SastResult& result, std::uint64_t seed,
+                           const std::string& rejected) {
   const PlanStats& stats = result.plan.stats;
-  const bool solved = result.status == SastStatus::Solved;
+  const bool solved = result.status == SastStatus::Solved && rejected.empty();
   nlohmann::json times = nlohmann::json::object(), counts = nlohmann::json::object();
   for (const auto& [name, value] : profileTimes(result.profile)) times[name] = value;
   for (const auto& [name, value] : profileCounts(result.profile)) counts[name] = value;
@@ -53,8 +56,8 @@ nlohmann::json summaryJson(const PlanOptions& opts, const Problem& problem,
   const auto ifSolved = [&](const nlohmann::json& v) { return solved ? v : null; };
   const auto path = [&](const std::string& p) { return p.empty() ? null : ifSolved(p); };
   return {{"problem", problem.name()},
-          {"status", statusName(result.status)},
-          {"reason", result.reason},
+          {"status", rejected.empty() ? statusName(result.status) : "failed validation"},
+          {"reason", rejected.empty() ? result.reason : rejected},
           {"seed", seed},
           {"solve_time", stats.solve_time},
           {"simplify_time", stats.simplify_time},
@@ -135,17 +138,32 @@ int runPlan(const PlanOptions& opts) {
   const std::string counts =
       fmt::format("{} nodes, {} stability checks, {} motion plans, seed {}", stats.nodes,
                   stats.stability_checks, stats.motion_plans, params.seed);
+  std::string rejected;  // why the plan found failed validation
   if (result.status == SastStatus::Solved) {
     result.plan.timing = timePlan(problem, result.plan, timing);
     recordParameters(result.plan, runParameters(timing));
-    if (!opts.output.empty()) savePlan(result.plan, problem, opts.output);
-    if (!opts.html.empty()) saveHtmlView(problem, &result.plan, opts.html);
+    // What `sast validate` would say of the file, replay included: a plan it rejects is never
+    // written as a solution (a bug of the planner or of the validator, to report).
+    const ValidationResult check = validatePlan(problem, result.plan);
+    if (!check.valid) rejected = check.message;
+    if (rejected.empty() && !opts.output.empty()) savePlan(result.plan, problem, opts.output);
+    if (rejected.empty() && !opts.html.empty()) saveHtmlView(problem, &result.plan, opts.html);
   }
   if (opts.json) {
-    std::cout << summaryJson(opts, problem, result, params.seed).dump(2) << "\n";
+    std::cout << summaryJson(opts, problem, result, params.seed, rejected).dump(2) << "\n";
     const bool invalid =
         result.status == SastStatus::InvalidStart || result.status == SastStatus::InvalidGoal;
-    return result.status == SastStatus::Solved ? kOk : invalid ? kInvalid : kNoPlan;
+    return !rejected.empty()                     ? kRejected
+           : result.status == SastStatus::Solved ? kOk
+           : invalid                             ? kInvalid
+                                                 : kNoPlan;
+  }
+  if (!rejected.empty()) {
+    std::cout << fmt::format(
+        "no plan for {}: the plan found ({} steps) fails validation, not written: {} ({}; a bug "
+        "in sast: please report it with the problem and the seed)\n",
+        problem.name(), stats.length, rejected, counts);
+    return kRejected;
   }
   switch (result.status) {
     case SastStatus::Solved:
