@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "sast/io/problem_io.h"
+#include "sast/robot/robot.h"
 #include "sast/validate/problem_check.h"
 
 namespace sast::cli {
@@ -38,6 +39,9 @@ void addCheck(CLI::App& app, int& status) {
   cmd->add_flag("--json", opts->json, kJsonHelp);
   cmd->callback([opts, &status] {
     const Problem problem = loadProblem(opts->problem);
+    // The robot too (its URDF, meshes, SRDF), as `plan` loads it: a problem whose robot cannot
+    // be loaded is not valid, however its objects lie.
+    const Robot robot(problem.robot());
     const ProblemVerdict verdict = checkProblem(problem);
     status = verdict.valid() ? kOk : kInvalid;
     if (opts->json) {

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   // Messages on stderr (results go to stdout): the log of sast and of DART and OMPL under it,
   // the profile and progress lines; errors are printed below, whatever the level.
   sast::logToStderr();
+  removeTemporariesOnSignals();
   spdlog::set_level(spdlog::level::info);
   app.fallthrough();  // the options below may also follow the subcommand
   auto* verbose = app.add_flag_function(
@@ -60,6 +61,11 @@ int main(int argc, char** argv) {
     std::cerr << "internal error: " << e.what()
               << " (a bug in sast, not in the input: please report it with the command line)\n";
     return kInternal;
+  }
+  // A full disk, /dev/full or a closed pipe: the results did not reach stdout.
+  if (!std::cout.flush()) {
+    std::cerr << "error: cannot write to stdout (a full disk or a closed pipe?)\n";
+    return kMalformed;
   }
   return status;
 }
