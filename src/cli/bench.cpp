@@ -88,6 +88,7 @@ int runBench(BenchOptions opts) {
 
   BenchExperiment experiment;
   bool interrupted = false;
+  int signal = 0;
   {
     const InterruptFlag interrupt;
     StatusLine bar;
@@ -102,6 +103,7 @@ int runBench(BenchOptions opts) {
       done = p.done;
     });
     interrupted = interrupt.raised();
+    signal = interrupt.signal();
   }
 
   std::size_t runs = 0;
@@ -109,7 +111,8 @@ int runBench(BenchOptions opts) {
   spdlog::info("{}{} runs in {:.0f} s", interrupted ? "interrupted: " : "", runs,
                experiment.total_time);
   writeResults(experiment, opts.log, opts.summary);
-  return interrupted ? kInterrupted : kOk;
+  // 128 + the signal, as a shell reports a process the signal ended: 130 for SIGINT.
+  return interrupted ? 128 + (signal != 0 ? signal : kInterrupted - 128) : kOk;
 }
 
 struct MergeOptions {

@@ -6,12 +6,18 @@
 
 #include <csignal>
 #include <iostream>
+#include <iterator>
+
+#include "sast/io/file_io.h"
 
 namespace sast::cli {
 
 namespace {
 
 std::atomic<bool> interrupted{false};
+std::atomic<int> interrupt_signal{0};
+
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
 double line_period = 10.0;  // s, StatusLine::linePeriod()
 
@@ -20,9 +26,24 @@ std::chrono::steady_clock::duration period() {
       std::chrono::duration<double>(line_period));
 }
 
-extern "C" void onInterrupt(int) { interrupted = true; }
+extern "C" void onInterrupt(int signal) {
+  interrupt_signal = signal;
+  interrupted = true;
+}
+
+// Ends the process as `signal` would, without the temporary file being written.
+extern "C" void onFatalSignal(int signal) {
+  removePendingTemporaryFile();
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
 
 }  // namespace
+
+void removeTemporariesOnSignals() {
+  for (int signal : kSignals)
+    if (std::signal(signal, onFatalSignal) == SIG_IGN) std::signal(signal, SIG_IGN);
+}
 
 StatusLine::StatusLine()
     : terminal_(isatty(STDERR_FILENO) == 1),
@@ -52,10 +73,19 @@ void StatusLine::setLinePeriod(double seconds) { line_period = seconds; }
 
 InterruptFlag::InterruptFlag() {
   interrupted = false;
-  previous_ = std::signal(SIGINT, onInterrupt);
+  interrupt_signal = 0;
+  for (std::size_t i = 0; i < std::size(kSignals); ++i) {
+    previous_[i] = std::signal(kSignals[i], onInterrupt);
+    // Under nohup SIGHUP stays ignored: closing the terminal must not stop a benchmark.
+    if (kSignals[i] == SIGHUP && previous_[i] == SIG_IGN) std::signal(SIGHUP, SIG_IGN);
+  }
 }
 
-InterruptFlag::~InterruptFlag() { std::signal(SIGINT, previous_); }
+InterruptFlag::~InterruptFlag() {
+  for (std::size_t i = 0; i < std::size(kSignals); ++i) std::signal(kSignals[i], previous_[i]);
+}
+
+int InterruptFlag::signal() const { return interrupt_signal.load(); }
 
 const std::atomic<bool>* InterruptFlag::flag() const { return &interrupted; }
 

@@ -31,8 +31,13 @@ class StatusLine {
   std::chrono::steady_clock::time_point next_;
 };
 
-/// While it lives, Ctrl-C (SIGINT) sets flag() instead of ending the process, so that a long
-/// command stops cleanly and reports; the previous handler is restored afterwards. One at a time.
+/// From now on SIGINT, SIGTERM and SIGHUP (unless ignored, as under nohup) end the process as
+/// before, but first remove the temporary file of an output being written (AtomicFileWriter).
+void removeTemporariesOnSignals();
+
+/// While it lives, Ctrl-C (SIGINT), SIGTERM and SIGHUP set flag() instead of ending the process,
+/// so that a long command stops cleanly and reports; the previous handlers are restored
+/// afterwards. One at a time.
 class InterruptFlag {
  public:
   InterruptFlag();
@@ -42,11 +47,13 @@ class InterruptFlag {
 
   /// The flag, for the library's interrupt parameters.
   const std::atomic<bool>* flag() const;
-  /// Whether Ctrl-C was pressed.
+  /// Whether Ctrl-C was pressed (or SIGTERM or SIGHUP received).
   bool raised() const { return flag()->load(); }
+  /// The signal that raised the flag (SIGINT, SIGTERM, SIGHUP), 0 when none did.
+  int signal() const;
 
  private:
-  void (*previous_)(int);
+  void (*previous_[3])(int);
 };
 
 }  // namespace sast::cli

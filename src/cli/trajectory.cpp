@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.h"
 #include "sast/io/file_io.h"
@@ -48,13 +49,20 @@ void addTrajectory(CLI::App& app, int& status) {
     const Problem problem = loadProblem(opts->problem);
     Plan plan = loadPlan(opts->plan, problem);
     if (plan.timing.empty()) plan.timing = timePlan(problem, plan, opts->timing);
-    const std::string text = opts->format == "csv"
-                                 ? trajectoryToCsv(plan, opts->params)
-                                 : trajectoryToRos(plan, opts->format == "ros-json", opts->params);
-    if (opts->output.empty())
-      std::cout << text;
+    // Streamed: 10^7 points are gigabytes of text (main() checks that stdout took it).
+    std::optional<AtomicFileWriter> file;
+    if (!opts->output.empty()) file.emplace(opts->output);
+    const TextSink out = [&](const std::string& piece) {
+      if (file)
+        file->write(piece);
+      else
+        std::cout << piece;
+    };
+    if (opts->format == "csv")
+      writeTrajectoryCsv(plan, opts->params, out);
     else
-      writeFileAtomically(opts->output, text);
+      writeTrajectoryRos(plan, opts->format == "ros-json", opts->params, out);
+    if (file) file->commit();
     status = kOk;
   });
 }

@@ -187,21 +187,25 @@ TEST_F(BenchCli, BadInputExitsWithStatusTwoBeforeRunning) {
   }
 }
 
-// Ctrl-C during a benchmark: the runs done are written, and the exit status says it was
-// interrupted (it was 0).
+// Ctrl-C (or SIGTERM, SIGHUP) during a benchmark: the runs done are written, and the exit
+// status, 128 + the signal, says it was interrupted (it was 0; SIGTERM and SIGHUP lost them).
 TEST_F(BenchCli, InterruptedBenchWritesTheRunsDoneAndExitsNonZero) {
-  const fs::path summary = dir_ / "bench.md", log = dir_ / "bench.log";
-  const std::string cmd = "'" + std::string(SAST_EXECUTABLE) + "' bench '" + kSwap +
-                          "' --trials 1000 --timeout 3 --no-motion-checks --summary '" +
-                          summary.string() + "' --log '" + log.string() + "' 2>'" +
-                          (dir_ / "err").string() + "' & pid=$!; sleep 10; kill -INT $pid; " +
-                          "wait $pid";
-  const int raw = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(raw));
-  EXPECT_EQ(WEXITSTATUS(raw), 130) << readText(dir_ / "err");
-  EXPECT_NE(readText(dir_ / "err").find("interrupted: "), std::string::npos);
-  EXPECT_NE(readText(summary).find("## Table I"), std::string::npos);
-  EXPECT_TRUE(fs::exists(log));
+  for (const auto& [signal, status] : {std::pair{"INT", 130}, {"TERM", 143}, {"HUP", 129}}) {
+    const fs::path summary = dir_ / "bench.md", log = dir_ / "bench.log";
+    fs::remove(summary);
+    fs::remove(log);
+    const std::string cmd = "'" + std::string(SAST_EXECUTABLE) + "' bench '" + kSwap +
+                            "' --trials 1000 --timeout 3 --no-motion-checks --summary '" +
+                            summary.string() + "' --log '" + log.string() + "' 2>'" +
+                            (dir_ / "err").string() + "' & pid=$!; sleep 10; kill -" + signal +
+                            " $pid; wait $pid";
+    const int raw = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(raw)) << signal;
+    EXPECT_EQ(WEXITSTATUS(raw), status) << signal << ": " << readText(dir_ / "err");
+    EXPECT_NE(readText(dir_ / "err").find("interrupted: "), std::string::npos) << signal;
+    EXPECT_NE(readText(summary).find("## Table I"), std::string::npos) << signal;
+    EXPECT_TRUE(fs::exists(log)) << signal;
+  }
 }
 
 }  // namespace

@@ -6,10 +6,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <new>
 #include <random>
+#include <stdexcept>
 
 #include "sast/core/error.h"
 
@@ -151,28 +153,75 @@ void checkOutputPath(const std::string& path, const std::string& option) {
     bad("cannot write in directory " + printable(dir.string()) + ": " + errnoText());
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
+namespace {
+// The temporary file of the AtomicFileWriter alive, for removePendingTemporaryFile() to remove
+// from a signal handler: a fixed buffer, set before `pending` is raised.
+char pending_name[4096];
+volatile std::sig_atomic_t pending = 0;
+}  // namespace
+
+void removePendingTemporaryFile() noexcept {
+  if (pending) ::unlink(pending_name);
+}
+
+AtomicFileWriter::AtomicFileWriter(const std::string& path) : path_(path) {
   const Destination d = destination(path);
   if (fs::is_directory(d.status)) fail(path, "cannot write file: is a directory");
   if (fs::exists(d.status) && !fs::is_regular_file(d.status)) {
     // A device (/dev/stdout, /dev/null) or a FIFO: renaming over it would replace it.
-    Fd fd(::open(path.c_str(), O_WRONLY | O_CLOEXEC));
-    if (fd.get() < 0) fail(path, "cannot write file: " + errnoText());
-    if (!writeAll(fd.get(), text) || !fd.close()) fail(path, "write failed: " + errnoText());
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd_ < 0) fail(path, "cannot write file: " + errnoText());
     return;
   }
-  std::string tmp;
-  Fd fd(createUnique(directoryOf(d.file) / ("." + d.file.filename().string() + "."), tmp));
-  if (fd.get() < 0) fail(path, "cannot write file: " + errnoText());
-  const auto discard = [&](const std::string& what) {
-    ::unlink(tmp.c_str());
-    fail(path, what);
-  };
+  target_ = d.file.string();
+  fd_ = createUnique(directoryOf(d.file) / ("." + d.file.filename().string() + "."), tmp_);
+  if (fd_ < 0) fail(path, "cannot write file: " + errnoText());
+  if (tmp_.size() < sizeof pending_name) {
+    std::memcpy(pending_name, tmp_.c_str(), tmp_.size() + 1);
+    pending = 1;
+  }
   // A replaced file keeps its permissions (a new one gets 0666 less the umask).
-  if (fs::exists(d.status) && ::fchmod(fd.get(), static_cast<mode_t>(d.status.permissions())) != 0)
+  if (fs::exists(d.status) && ::fchmod(fd_, static_cast<mode_t>(d.status.permissions())) != 0)
     discard("cannot write file: " + errnoText());
-  if (!writeAll(fd.get(), text) || !fd.close()) discard("write failed: " + errnoText());
-  if (::rename(tmp.c_str(), d.file.c_str()) != 0) discard("cannot write file: " + errnoText());
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!tmp_.empty()) ::unlink(tmp_.c_str());
+  pending = 0;
+}
+
+void AtomicFileWriter::discard(const std::string& what) {
+  ::close(fd_);
+  fd_ = -1;
+  if (!tmp_.empty()) ::unlink(tmp_.c_str());
+  tmp_.clear();
+  pending = 0;
+  fail(path_, what);
+}
+
+void AtomicFileWriter::write(const std::string& text) {
+  if (fd_ < 0) throw std::logic_error("AtomicFileWriter::write after commit");
+  if (!writeAll(fd_, text)) discard("write failed: " + errnoText());
+}
+
+void AtomicFileWriter::commit() {
+  if (fd_ < 0) throw std::logic_error("AtomicFileWriter::commit twice");
+  if (::close(fd_) != 0) {
+    fd_ = -1;
+    discard("write failed: " + errnoText());
+  }
+  fd_ = -1;
+  if (tmp_.empty()) return;  // a device
+  if (::rename(tmp_.c_str(), target_.c_str()) != 0) discard("cannot write file: " + errnoText());
+  tmp_.clear();
+  pending = 0;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  AtomicFileWriter file(path);
+  file.write(text);
+  file.commit();
 }
 
 }  // namespace sast

@@ -30,4 +30,30 @@ void checkOutputPath(const std::string& path, const std::string& option);
 /// file is left behind.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
+/// A file written in pieces, as writeFileAtomically() writes it whole (it is one piece): into a
+/// temporary file beside the target, renamed onto it by commit(); a device or FIFO is written
+/// directly. Destroyed without commit() (an exception, an error) it removes its temporary file.
+/// Each call throws InputError naming the file when it cannot be written. One at a time.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(const std::string& path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  void write(const std::string& text);
+  /// Closes the file and renames it onto the target.
+  void commit();
+
+ private:
+  [[noreturn]] void discard(const std::string& what);
+
+  std::string path_, target_, tmp_;
+  int fd_ = -1;
+};
+
+/// Removes the temporary file of the AtomicFileWriter being written, if any; async-signal-safe,
+/// for the handlers of the signals that end the process (SIGINT, SIGTERM, SIGHUP).
+void removePendingTemporaryFile() noexcept;
+
 }  // namespace sast

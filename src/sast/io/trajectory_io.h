@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 
 #include "sast/core/params.h"
@@ -54,5 +55,16 @@ std::string trajectoryToRos(const Plan& plan, bool json, const TrajectoryExportP
 /// planTrajectory() as CSV: a header `time,<joint>...,<joint>_velocity...,<joint>_acceleration...,
 /// gripper` and one row per point (s, rad, rad/s, rad/s^2, m).
 std::string trajectoryToCsv(const Plan& plan, const TrajectoryExportParams& params = {});
+
+/// Receives an export's text piece by piece (about 1 MiB each).
+using TextSink = std::function<void(const std::string&)>;
+
+/// trajectoryToRos() and trajectoryToCsv() streamed to `out`, the points sampled one at a time:
+/// memory bounded whatever the number of points (10^7 at a period of 1 ms take ~3 GB as one
+/// string).
+void writeTrajectoryRos(const Plan& plan, bool json, const TrajectoryExportParams& params,
+                        const TextSink& out);
+void writeTrajectoryCsv(const Plan& plan, const TrajectoryExportParams& params,
+                        const TextSink& out);
 
 }  // namespace sast
