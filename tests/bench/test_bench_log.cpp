@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "sast/bench/bench_log.h"
 #include "sast/core/error.h"
@@ -159,6 +161,55 @@ TEST(BenchLogReader, ATruncatedOrAlteredLogNamesTheFileAndLine) {
   EXPECT_NE(error(altered).find("is not an integer"), std::string::npos) << error(altered);
   EXPECT_NE(error("").find("shard.log: line 1: the log ends early"), std::string::npos)
       << error("");
+}
+
+/// `log` with the value of run property `name` in the first planner's first run set to `value`.
+std::string withRunValue(const std::string& log, const std::string& name,
+                         const std::string& value) {
+  std::vector<std::string> lines;
+  std::istringstream in(log);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::size_t header = 0;
+  while (lines[header].find(" properties for each run") == std::string::npos) ++header;
+  const std::size_t n = std::stoul(lines[header]);
+  std::size_t k = 0;
+  while (lines[header + 1 + k] != name) ++k;
+  std::string& run = lines[header + n + 2];
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < k; ++i) at = run.find("; ", at) + 2;
+  run.replace(at, run.find("; ", at) - at, value);
+  std::string out;
+  for (const std::string& l : lines) out += l + "\n";
+  return out;
+}
+
+// Issue 33: values no run can have, a property the reader does not know and text after the end
+// were merged as if they were runs.
+TEST(BenchLogReader, ImpossibleValuesUnknownPropertiesAndTrailingTextAreErrors) {
+  const std::string text = benchLogText(benchLikeExperiment());
+  const auto error = [](const std::string& log) {
+    try {
+      benchLogFromText(log, "shard.log");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  ASSERT_EQ(error(withRunValue(text, "time REAL", "1")), "no error");
+  for (const char* value : {"-1", "1e308"})
+    EXPECT_NE(error(withRunValue(text, "time REAL", value)).find("time REAL: "), std::string::npos)
+        << value << ": " << error(withRunValue(text, "time REAL", value));
+  EXPECT_NE(error(withRunValue(text, "solved BOOLEAN", "7")).find("not 0 or 1"), std::string::npos)
+      << error(withRunValue(text, "solved BOOLEAN", "7"));
+  EXPECT_NE(error(withRunValue(text, "nodes INTEGER", "-3")).find("nodes INTEGER"),
+            std::string::npos);
+  std::string renamed = text;
+  renamed.replace(renamed.find("\ntime REAL\n"), 11, "\ntiem REAL\n");
+  EXPECT_NE(error(renamed).find("unknown run property 'tiem REAL'"), std::string::npos)
+      << error(renamed);
+  EXPECT_NE(error(text + "garbage\n").find("text after the end of the log"), std::string::npos)
+      << error(text + "garbage\n");
+  EXPECT_EQ(error(text + "\n\n"), "no error");
 }
 
 /// The trials t of `e` with t % n == i - 1 (seed = e.seed + t), as `sast bench --shard i/n`.

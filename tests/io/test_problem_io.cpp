@@ -227,6 +227,11 @@ TEST(ProblemIo, ValuesOutsideTheirRanges) {
         "physics.displacement_tolerance");
   range("friction: 0.8", "friction: 1e9", "physics.friction");
   range("friction: 0.8", "friction: -0.1", "physics.friction");
+  // Issue 33: a second document after the problem, a package given twice.
+  expectError(readText(kFile) + "---\nname: other\n", "second YAML document", "");
+  std::string arm6 = readText(std::string(SAST_TEST_DATA) + "/swap_arm6.yaml");
+  arm6.replace(arm6.find("arm6_description}"), 17, "arm6_description, arm6_description: x}");
+  expectError(arm6, "robot.packages.arm6_description", "duplicate key");
   // Issue 33: the lower ends DART cannot run (the replay's LCP NaN; a resting cube unstable).
   for (const char* low : {"0", "1e-12", "1e-6", "0.001", "0.0099"})
     range("friction: 0.8", std::string("friction: ") + low, "physics.friction");

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <ctime>
 #include <iomanip>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "sast/bench/bench_log.h"
@@ -36,6 +38,16 @@ class LogReader {
     ++line_;
     if (!std::getline(in_, l)) fail("the log ends early");
     return l;
+  }
+
+  /// Fails unless only blank lines remain: text after the last planner's end marker is not a
+  /// log's.
+  void requireEnd() {
+    for (std::string l; std::getline(in_, l);) {
+      ++line_;
+      if (l.find_first_not_of(" \t\r") != std::string::npos)
+        fail("text after the end of the log: '" + printable(l, 60) + "'");
+    }
   }
 
   /// A line "N TEXT" (e.g. "3 planners"): N.
@@ -106,22 +118,36 @@ std::string lscpuField(const std::string& report, const std::string& key) {
   return "";
 }
 
+/// The largest time (s) or memory (MB) a run records, and its largest count (the plan file's).
+constexpr double kMaxRunValue = 1e9;
+constexpr long long kMaxRunCount = 2147483647;
+
 BenchRun runFromProperties(LogReader& reader, const std::map<std::string, std::string>& p) {
+  std::set<std::string> known;  // every property the run is read from
   const auto get = [&](const char* key) -> const std::string* {
+    known.insert(key);
     const auto it = p.find(key);
     return it == p.end() || it->second.empty() ? nullptr : &it->second;
   };
   const auto flag = [&](const char* key) {
     const std::string* v = get(key);
-    return v != nullptr && reader.integer(*v) != 0;
+    const long long b = v ? reader.integer(*v) : 0;
+    if (b != 0 && b != 1) reader.fail(fmt::format("{}: {} is not 0 or 1", key, b));
+    return b == 1;
   };
   const auto integer = [&](const char* key) {
     const std::string* v = get(key);
-    return v ? reader.integer(*v) : 0;
+    const long long n = v ? reader.integer(*v) : 0;
+    if (std::string(key) != "seed INTEGER" && (n < 0 || n > kMaxRunCount))
+      reader.fail(fmt::format("{}: {} is outside [0, {}]", key, n, kMaxRunCount));
+    return n;
   };
   const auto real = [&](const char* key) {
     const std::string* v = get(key);
-    return v ? reader.real(*v) : 0.0;
+    const double x = v ? reader.real(*v) : 0.0;
+    if (!(x >= 0 && x <= kMaxRunValue))
+      reader.fail(fmt::format("{}: {} is outside [0, {}]", key, *v, kMaxRunValue));
+    return x;
   };
   BenchRun r;
   if (const std::string* v = get("problem STRING")) r.problem = *v;
@@ -153,6 +179,8 @@ BenchRun runFromProperties(LogReader& reader, const std::map<std::string, std::s
     const std::string key = activity + " time REAL";
     if (get(key.c_str())) r.profile.emplace_back(activity, real(key.c_str()));
   }
+  for (const auto& [name, value] : p)
+    if (!known.count(name)) reader.fail("unknown run property '" + printable(name, 60) + "'");
   return r;
 }
 
@@ -242,6 +270,7 @@ BenchExperiment benchLogFromText(const std::string& text, const std::string& sou
     if (in.line() != ".") in.fail("expected '.' after the runs of " + planner.name);
     e.planners.push_back(std::move(planner));
   }
+  in.requireEnd();
   return e;
 }
 

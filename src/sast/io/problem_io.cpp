@@ -241,6 +241,7 @@ RobotSpec readRobot(const Reader& r, const fs::path& base_dir) {
       packages.requireMap();
       for (const auto& kv : packages.node()) {
         const std::string name = kv.first.as<std::string>();
+        if (spec.packages.count(name)) packages.child(name).fail("duplicate key");
         const std::string dir = packages.child(name).string();
         if (dir.empty()) packages.child(name).fail("must not be empty");
         spec.packages[name] = absolute(dir);
@@ -389,7 +390,12 @@ Problem parseProblem(const std::string& yaml, const std::string& file) {
   try {
     YAML::Node root;
     try {
-      root = YAML::Load(yaml);
+      // Every document: one after the problem (a second `---`) would be silently ignored.
+      const std::vector<YAML::Node> documents = YAML::LoadAll(yaml);
+      if (documents.size() > 1)
+        throw InputError("line " + std::to_string(documents[1].Mark().line + 1) +
+                         ": a second YAML document (---): a problem file holds one");
+      if (!documents.empty()) root = documents[0];
     } catch (const YAML::Exception& ex) {
       throw InputError("line " + std::to_string(ex.mark.line + 1) +
                        ": YAML syntax error: " + printable(ex.msg, 200));
