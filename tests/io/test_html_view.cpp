@@ -12,6 +12,7 @@
 #include "sast/io/html_view.h"
 #include "sast/io/plan_io.h"
 #include "sast/io/problem_io.h"
+#include "sast/motion/trajectory.h"
 #include "sast/robot/robot.h"
 
 namespace sast {
@@ -175,6 +176,24 @@ TEST(HtmlView, APlanThatDoesNotFitTheProblemIsAnInputError) {
   HtmlViewParams params;
   params.max_joint_step = 0;
   EXPECT_THROW(sceneJson(problem, &plan, params), InputError);
+}
+
+// Issue 33: a timed plan whose last point is at 1e9 s (the plan file's range) would need 3e10
+// frames; the count overflowed into an internal error (exit 4) instead of this InputError.
+TEST(HtmlView, ATimedPlanTooLongToReplayIsAnInputError) {
+  const Problem problem = twoCubes();
+  Plan plan = twoCubesPlan(problem);
+  plan.timing = timePlan(problem, plan);
+  EXPECT_NO_THROW(sceneJson(problem, &plan));
+  plan.timing.back().transfer.back().time = 1e9;
+  plan.timing.back().open.start = 1e9;
+  plan.timing.back().open.end = 1e9 + 1;
+  try {
+    sceneJson(problem, &plan);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frames"), std::string::npos) << e.what();
+  }
 }
 
 TEST(HtmlView, PageEmbedsSceneAndViewerAndNamesCannotCloseTheScript) {

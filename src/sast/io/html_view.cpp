@@ -120,8 +120,8 @@ class FrameWriter {
     for (const JointVector& q : path) {
       const JointVector from = last_;
       const double ratio = (q - from).cwiseAbs().maxCoeff() / max_step;
+      reserve(ratio, max_step);  // before the count could overflow
       const long pieces = ratio > 0 ? stepsUp(ratio) : 0;
-      reserve(pieces, max_step);
       for (long i = 1; i <= pieces; ++i) {
         add(arrangement, step, phase, from + (q - from) * (double(i) / pieces), grasp);
       }
@@ -139,8 +139,9 @@ class FrameWriter {
         const TrajectoryPoint& b = points[i - 1];
         const double dt = p.time - b.time;
         const double move = (p.position - b.position).cwiseAbs().maxCoeff();
-        const long pieces = std::max(stepsUp(move / max_step), stepsUp(dt / kFramePeriod));
-        reserve(pieces, max_step);
+        const double ratio = std::max(move / max_step, dt / kFramePeriod);
+        reserve(ratio, max_step);  // before the count could overflow (a point at 1e9 s)
+        const long pieces = stepsUp(ratio);
         for (long k = 1; k < pieces; ++k) {
           const double tau = dt * static_cast<double>(k) / static_cast<double>(pieces);
           add(arrangement, step, phase,
@@ -154,13 +155,14 @@ class FrameWriter {
     }
   }
 
-  /// Throws InputError when `pieces` more frames would exceed HtmlViewParams::kMaxFrames.
-  void reserve(long pieces, double max_step) const {
-    if (static_cast<double>(size()) + static_cast<double>(pieces) >
-        static_cast<double>(HtmlViewParams::kMaxFrames))
+  /// Throws InputError when `pieces` more frames (rounded up) would exceed
+  /// HtmlViewParams::kMaxFrames.
+  void reserve(double pieces, double max_step) const {
+    if (!(static_cast<double>(size()) + pieces <= static_cast<double>(HtmlViewParams::kMaxFrames)))
       throw InputError("plan: the replay would have more than " +
                        std::to_string(HtmlViewParams::kMaxFrames) + " frames at max_joint_step " +
-                       formatNumber(max_step) + " rad");
+                       formatNumber(max_step) + " rad (and one per " + formatNumber(kFramePeriod) +
+                       " s of a timed plan)");
   }
 
   std::size_t size() const { return frames_.size(); }
