@@ -507,9 +507,14 @@ void bindCheck(py::module_& m) {
         "`sast check`: whether the start and goal arrangements are collision-free and stable "
         "(a ProblemVerdict), each judged on a thread of its own, without the GIL (Ctrl-C takes "
         "effect when the check returns).");
-  m.def("check_arrangement", &checkArrangement, "problem"_a, "arrangement"_a,
-        py::call_guard<py::gil_scoped_release>(),
-        "check()'s verdict on any arrangement of the problem's objects (a pose per object).");
+  m.def(
+      "check_arrangement",
+      [](const Problem& problem, const Arrangement& a) {
+        problem.requireArrangement(a, "arrangement");  // DART and ODE abort on 1e300
+        return checkArrangement(problem, a);
+      },
+      "problem"_a, "arrangement"_a, py::call_guard<py::gil_scoped_release>(),
+      "check()'s verdict on any arrangement of the problem's objects (a pose per object).");
 }
 
 void bindLog(py::module_& m) {

@@ -4,6 +4,7 @@ import json
 import threading
 import time
 
+import pytest
 import sast
 from conftest import data, run_sast, swap2_dict
 
@@ -96,3 +97,14 @@ def test_the_simulation_runs_without_the_gil():
         ticker.join()
     assert verdict.valid, verdict
     assert len(ticks) >= 10
+
+
+def test_an_arrangement_out_of_range_raises_instead_of_aborting(swap2):
+    """Issue 33: a coordinate of 1e300 aborted the interpreter in ODE."""
+    far = [dict(pose) for pose in swap2.start]
+    far[0]["xyz"] = [1e300, 0.0, 0.0]
+    with pytest.raises(sast.InputError, match="arrangement"):
+        sast.check_arrangement(swap2, far)
+    with pytest.raises(sast.InputError, match="poses for"):
+        sast.check_arrangement(swap2, swap2.start[:1])
+    assert sast.check_arrangement(swap2, swap2.start).valid

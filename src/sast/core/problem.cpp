@@ -155,6 +155,13 @@ Problem::Problem(Data data) : d_(std::move(data)) {
   }
 }
 
+void Problem::requireArrangement(const Arrangement& a, const std::string& where) const {
+  if (a.size() != d_.objects.size())
+    throw InputError(where + ": " + std::to_string(a.size()) + " poses for " +
+                     std::to_string(d_.objects.size()) + " objects");
+  checkArrangement(a, d_.objects, where);
+}
+
 std::vector<Symmetry> Problem::symmetries() const {
   std::vector<Symmetry> s;
   for (const Object& o : d_.objects) s.push_back(o.symmetry);

@@ -113,6 +113,11 @@ class Problem {
   /// its limits::) and throws InputError on the first violation, naming its key path.
   explicit Problem(Data data);
 
+  /// Throws InputError, naming `where` and the object, unless `a` has one pose per object, each
+  /// within the limits:: a start or goal pose must keep (for arrangements from other sources
+  /// than a problem or plan file, which are checked as they load).
+  void requireArrangement(const Arrangement& a, const std::string& where) const;
+
   const std::string& name() const { return d_.name; }
   const RobotSpec& robot() const { return d_.robot; }
   const PhysicsParams& physics() const { return d_.physics; }
