@@ -12,6 +12,7 @@
 #include "sast/io/plan_io.h"
 #include "sast/io/problem_io.h"
 #include "sast/io/trajectory_io.h"
+#include "sast/robot/robot.h"
 
 namespace sast::cli {
 
@@ -48,7 +49,21 @@ void addTrajectory(CLI::App& app, int& status) {
     if (!opts->output.empty()) checkOutputPath(opts->output, "--output");
     const Problem problem = loadProblem(opts->problem);
     Plan plan = loadPlan(opts->plan, problem);
-    if (plan.timing.empty()) plan.timing = timePlan(problem, plan, opts->timing);
+    if (plan.steps.empty()) {
+      // A plan of no steps (start = goal): the arm at rest at robot.start, the gripper open;
+      // one step's timing holds that one point for the export only.
+      StepTiming rest;
+      TrajectoryPoint at;
+      const std::vector<double>& q = problem.robot().start;
+      at.position =
+          Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+      at.velocity = at.acceleration = JointVector::Zero(at.position.size());
+      rest.transit.push_back(at);
+      rest.close.width = rest.open.width = Robot(problem.robot()).gripper().max_opening;
+      plan.timing = {rest};
+    } else if (plan.timing.empty()) {
+      plan.timing = timePlan(problem, plan, opts->timing);
+    }
     // Streamed: 10^7 points are gigabytes of text (main() checks that stdout took it).
     std::optional<AtomicFileWriter> file;
     if (!opts->output.empty()) file.emplace(opts->output);

@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -127,6 +128,26 @@ TEST_F(HostileCli, TrajectoryExportStreamsAndCleansUpOnSignals) {
           << signal << ": " << entry.path();
     EXPECT_FALSE(fs::exists(dir_ / "out.csv")) << signal;
   }
+}
+
+// A start equal to the goal: plan writes a plan of no steps, and trajectory exports it as one
+// point, the arm at rest at robot.start (it was an error: no timing to export).
+TEST_F(HostileCli, APlanOfNoStepsExportsOnePointAtRest) {
+  std::string text = test::readText(kData + "two_cubes.yaml");
+  const std::size_t start = text.find("start:\n  c0"), goal = text.find("goal:\n  c0");
+  text = text.substr(0, goal) + "goal:" + text.substr(start + 6, goal - start - 6);
+  std::ofstream(dir_ / "same.yaml") << text;
+  const std::string problem = (dir_ / "same.yaml").string(), plan = (dir_ / "plan.json").string();
+  const test::CliResult solved = sast("plan '" + problem + "' --seed 1 -o '" + plan + "'");
+  ASSERT_EQ(solved.status, 0) << solved.out << solved.err;
+  ASSERT_NE(solved.out.find(": 0 steps"), std::string::npos) << solved.out;
+  const test::CliResult csv = sast("trajectory '" + problem + "' '" + plan + "' --format csv");
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 2) << csv.out;  // header, point
+  EXPECT_EQ(csv.out.substr(csv.out.find('\n') + 1, 4), "0.0,") << csv.out;
+  const test::CliResult ros = sast("trajectory '" + problem + "' '" + plan + "' --period 0.01");
+  EXPECT_EQ(ros.status, 0) << ros.err;
+  EXPECT_NE(ros.out.find("points:\n  - positions: "), std::string::npos) << ros.out;
 }
 
 }  // namespace
