@@ -144,7 +144,7 @@ Problem::Problem(Data data) : d_(std::move(data)) {
                  " s (from the time step)");
   requireInRange(p.displacement_tolerance, limits::kMinDisplacementTolerance,
                  limits::kMaxDisplacementTolerance, "physics.displacement_tolerance", " m");
-  requireInRange(p.friction, 0.0, limits::kMaxFriction, "physics.friction", "");
+  requireInRange(p.friction, limits::kMinFriction, limits::kMaxFriction, "physics.friction", "");
   for (int i = 0; i < 3; ++i) {
     requireInRange(d_.workspace.min[i], -limits::kMaxCoordinate, limits::kMaxCoordinate,
                    "workspace.min", " m");
@@ -153,6 +153,13 @@ Problem::Problem(Data data) : d_(std::move(data)) {
     if (!(d_.workspace.min[i] <= d_.workspace.max[i]))
       throw InputError("workspace: min must not exceed max");
   }
+}
+
+void Problem::requireArrangement(const Arrangement& a, const std::string& where) const {
+  if (a.size() != d_.objects.size())
+    throw InputError(where + ": " + std::to_string(a.size()) + " poses for " +
+                     std::to_string(d_.objects.size()) + " objects");
+  checkArrangement(a, d_.objects, where);
 }
 
 std::vector<Symmetry> Problem::symmetries() const {
