@@ -47,6 +47,12 @@ set(SAST_WARNINGS -Wall -Wextra)
 if(SAST_WERROR)
   list(APPEND SAST_WARNINGS -Werror)
 endif()
+if(SAST_WERROR AND SAST_SANITIZE)
+  # At -O1 with ASan, GCC 12 reports maybe-uninitialized inside libstdc++'s own <regex> and
+  # <functional> (robot_urdf.cpp's std::regex: a false positive of the sanitizer's inlining,
+  # not seen at -O2); it stays a warning there, every other warning an error.
+  list(APPEND SAST_WARNINGS -Wno-error=maybe-uninitialized)
+endif()
 
 # AddressSanitizer + UndefinedBehaviorSanitizer (GCC) for every target of the tree, and their
 # runtime options and suppressions (tests/sanitize/) for every test: scripts/sanitize.
