@@ -22,8 +22,34 @@ def test_a_valid_problem_is_valid_as_sast_check_says(swap2):
     for v in verdict.start, verdict.goal:
         assert v and v.collision_free and v.stable and v.message == "valid"
         assert v.moved.displacement < v.tolerance == 0.005  # physics: the default
+    lines = [f"{o.name}: {o.message}" for o in verdict.objects]
+    assert lines == ["c0: ok: grasped from above at start and goal",
+                     "c1: ok: grasped from above at start and goal"]
     status, out, _ = run_sast("check", data("planner/swap2.yaml"))
-    assert (status, out) == (0, "start: valid\ngoal: valid\n")
+    assert (status, out) == (0, "start: valid\ngoal: valid\n" + "".join(l + "\n" for l in lines))
+
+
+def test_objects_are_judged_graspable_and_inside_the_workspace_as_sast_check_json_says(
+        tmp_path):
+    d = swap2_dict()
+    d["goal"]["c1"] = {"xyz": [1.3, 0.0, 0.025]}  # beyond reach, outside the workspace
+    d["objects"][0]["mass"] = 100.0  # grams typed as kilograms
+    problem = sast.Problem.from_dict(d)
+    verdict = sast.check(problem)
+    assert not verdict
+    c0, c1 = verdict.objects
+    assert c0 and c0.moves and c0.grasps > 0 and c0.start.approach == "from above"
+    assert set(c0.start.grasp) == {"xyz", "quat"}
+    assert c0.warnings == ["mass 100 kg: grams? (0.1 kg)"]
+    assert not c1 and c1.start.graspable and not c1.goal.graspable and c1.goal.why
+    assert not c1.goal.inside_workspace and "x 1.3 m beyond" in c1.goal.outside
+    path = tmp_path / "far.yaml"
+    problem.save(str(path))
+    status, out, err = run_sast("check", "--json", str(path))
+    assert status == 1 and "warning: c0: mass 100 kg: grams?" in err
+    objects = json.loads(out)["objects"]
+    assert [o["message"] for o in objects] == [c0.message, c1.message]
+    assert objects[1]["goal"]["why"] == c1.goal.why
 
 
 def test_the_details_are_those_of_sast_check_json(tmp_path):

@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <spdlog/spdlog.h>
+
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -23,6 +25,26 @@ nlohmann::json json(const ArrangementVerdict& v, const Problem& problem) {
   return j;
 }
 
+nlohmann::json json(const PlacementVerdict& p) {
+  nlohmann::json j{{"inside_workspace", p.inside_workspace}, {"graspable", p.graspable}};
+  if (!p.inside_workspace) j["outside"] = p.outside;
+  if (p.graspable) {
+    const Eigen::Vector3d t = p.grasp.translation();
+    const Eigen::Quaterniond q(p.grasp.linear());
+    j["approach"] = p.approach;
+    j["grasp"] = {{"xyz", {t.x(), t.y(), t.z()}}, {"quat", {q.x(), q.y(), q.z(), q.w()}}};
+  } else {
+    j["why"] = p.why;
+  }
+  return j;
+}
+
+nlohmann::json json(const ObjectVerdict& o) {
+  return {{"name", o.name},       {"valid", o.valid()},    {"message", o.message()},
+          {"moves", o.moves},     {"grasps", o.grasps},    {"start", json(o.start)},
+          {"goal", json(o.goal)}, {"warnings", o.warnings}};
+}
+
 struct CheckOptions {
   std::string problem;
   bool json = false;
@@ -33,24 +55,35 @@ struct CheckOptions {
 void addCheck(CLI::App& app, int& status) {
   auto opts = std::make_shared<CheckOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "check", "Check that the start and goal arrangements are collision-free and stable");
+      "check",
+      "Check whether a problem could be solved: start and goal collision-free and stable, each "
+      "object inside the workspace and graspable (reachable) at its start and goal, sizes and "
+      "masses in metres and kilograms");
   cmd->add_option("problem", opts->problem, "problem file (YAML)")->required();
   cmd->add_flag("--json", opts->json, kJsonHelp);
   cmd->callback([opts, &status] {
     const Problem problem = loadProblem(opts->problem);
     const ProblemVerdict verdict = checkProblem(problem);
     status = verdict.valid() ? kOk : kInvalid;
+    for (const ObjectVerdict& o : verdict.objects)
+      for (const std::string& w : o.warnings) spdlog::warn("warning: {}: {}", o.name, w);
     if (opts->json) {
-      std::cout << nlohmann::json{{"problem", problem.name()},
-                                  {"valid", verdict.valid()},
-                                  {"start", json(verdict.start, problem)},
-                                  {"goal", json(verdict.goal, problem)}}
+      nlohmann::json objects = nlohmann::json::array();
+      for (const ObjectVerdict& o : verdict.objects) objects.push_back(json(o));
+      std::cout << versioned({{"problem", problem.name()},
+                              {"valid", verdict.valid()},
+                              {"start", json(verdict.start, problem)},
+                              {"goal", json(verdict.goal, problem)},
+                              {"objects", objects}},
+                             "sast-check/1.0")
                        .dump(2)
                 << "\n";
       return;
     }
     std::cout << "start: " << verdict.start.message << "\n";
     std::cout << "goal: " << verdict.goal.message << "\n";
+    for (const ObjectVerdict& o : verdict.objects)
+      std::cout << o.name << ": " << o.message() << "\n";
   });
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -21,8 +22,17 @@ enum Status : int {
   kMalformed = 2,      ///< unreadable or malformed input, bad arguments
   kNoPlan = 3,         ///< no plan within the time limit
   kInternal = 4,       ///< an internal error (a bug): not the user's input
-  kInterrupted = 130,  ///< `bench` stopped by Ctrl-C (SIGINT), after writing the runs done
+  kFailed = 5,         ///< `plan`: a plan of arrangements whose motions are infeasible
+  kInterrupted = 130,  ///< stopped by Ctrl-C (SIGINT): `plan`, or `bench` after writing its runs
 };
+
+/// `j`, a --json object, with the keys that say what it is (docs/formats.md): "format"
+/// (`format`, "sast-NAME/MAJOR.MINOR") and "sast_version" (the sast that wrote it).
+inline nlohmann::json versioned(nlohmann::json j, const char* format) {
+  j["format"] = format;
+  j["sast_version"] = SAST_VERSION;
+  return j;
+}
 
 /// `sast check PROBLEM`: are start and goal collision-free and stable?
 void addCheck(CLI::App& app, int& status);

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
@@ -51,15 +52,70 @@ class CheckCli : public test::CliTest {
 TEST_F(CheckCli, ValidProblem) {
   const CliResult r = check(kStack);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, "start: valid\ngoal: valid\n");
+  EXPECT_EQ(r.out,
+            "start: valid\ngoal: valid\nc0: ok: grasped from above at start and goal\n"
+            "c1: ok: stays where it is\nc2: ok: grasped from above at start and goal\n");
   EXPECT_EQ(r.err, "");
 }
 
 TEST_F(CheckCli, ProblemWithCylinders) {
   const CliResult r = check(kTwoCubes);
   EXPECT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_EQ(r.out, "start: valid\ngoal: valid\n");
+  EXPECT_EQ(r.out.rfind("start: valid\ngoal: valid\n", 0), 0u) << r.out;
   EXPECT_EQ(r.err, "");
+}
+
+// What `plan` could only show as "without grasp" in its profile: a box wider than the
+// gripper opens, a goal beyond the arm's reach and outside the workspace.
+TEST_F(CheckCli, UngraspableAndUnreachableObjectsAreNamedWithTheirReasons) {
+  const fs::path wide = edited(kStack, "size: [0.05, 0.05, 0.05]", "size: [0.1, 0.1, 0.05]");
+  CliResult r = check(wide);
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  // Lying flat, the 10 cm square is grasped across its 5 cm height alone, which the table is
+  // in the way of.
+  EXPECT_NE(r.out.find("\nc0: invalid: no grasp at start: every IK solution grasping c0 "
+                       "collides"),
+            std::string::npos)
+      << r.out;
+  const fs::path far =
+      edited(kStack, "c0: {xyz: [0.5, 0.0, 0.125]}", "c0: {xyz: [1.5, 0.0, 0.125]}");
+  r = sast("check --json '" + far.string() + "'");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& c0 = j.at("objects").at(0);
+  EXPECT_EQ(c0.at("name"), "c0");
+  EXPECT_EQ(c0.at("valid"), false);
+  EXPECT_EQ(c0.at("start").at("graspable"), true);
+  EXPECT_EQ(c0.at("start").at("approach"), "from above");
+  EXPECT_EQ(c0.at("goal").at("graspable"), false);
+  EXPECT_EQ(c0.at("goal").at("inside_workspace"), false);
+  EXPECT_NE(c0.at("goal").at("outside").get<std::string>().find("x 1.5 m beyond"),
+            std::string::npos)
+      << c0;
+  EXPECT_FALSE(c0.at("goal").at("why").get<std::string>().empty());
+}
+
+// Sizes and masses that look like millimetres or grams are warned about on stderr (and in
+// the JSON), without changing the verdict.
+TEST_F(CheckCli, ImplausibleUnitsAreWarnedAbout) {
+  const CliResult r = check(edited(kStack, "mass: 0.1", "mass: 100"));
+  EXPECT_NE(r.err.find("warning: c0: mass 100 kg: grams? (0.1 kg)\n"), std::string::npos) << r.err;
+}
+
+// `plan` and `check` measure an unstable goal with one function (judgeArrangement()): the
+// same displacement.
+TEST_F(CheckCli, CheckAndPlanReportTheSameDisplacement) {
+  const fs::path file =
+      edited(kStack, "c0: {xyz: [0.5, 0.0, 0.125]}", "c0: {xyz: [0.54, 0.0, 0.125]}");
+  const CliResult c = sast("check --json '" + file.string() + "'");
+  const double moved = nlohmann::json::parse(c.out).at("goal").at("moved").at("displacement");
+  const CliResult p = sast("plan --json '" + file.string() + "'");
+  EXPECT_EQ(p.status, 1) << p.out << p.err;
+  char mm[32];
+  std::snprintf(mm, sizeof mm, "c0 moves %.1f mm", moved * 1e3);
+  EXPECT_NE(nlohmann::json::parse(p.out).at("reason").get<std::string>().find(mm),
+            std::string::npos)
+      << p.out << " vs " << mm;
 }
 
 TEST_F(CheckCli, TopplingGoalNamesTheObjectThatMoved) {
@@ -79,6 +135,8 @@ TEST_F(CheckCli, JsonGivesTheVerdictsAndTheObjectThatMoved) {
   EXPECT_EQ(r.err, "");
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("problem"), "cube-stack");
+  EXPECT_EQ(j.at("format"), "sast-check/1.0");
+  EXPECT_EQ(j.at("sast_version"), SAST_VERSION);
   EXPECT_EQ(j.at("valid"), false);
   EXPECT_EQ(j.at("start").at("valid"), true);
   EXPECT_EQ(j.at("start").at("message"), "valid");
@@ -179,13 +237,15 @@ TEST_F(CheckCli, TheExtremesOfTheRangesGetAnAnswer) {
   // A 1000 kg cube resting on a 1 g cube, 1 mm objects, time step 1e-4 s: all at rest.
   CliResult r = check(fs::path(SAST_TEST_DATA) / "range_extremes_small.yaml");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, "start: valid\ngoal: valid\n");
+  EXPECT_EQ(r.out.rfind("start: valid\ngoal: valid\n", 0), 0u) << r.out;
   // 100 m objects of 1000 kg and 1 g, 10 s settled at 0.01 s steps, friction 10: a verdict.
   r = check(fs::path(SAST_TEST_DATA) / "range_extremes_large.yaml");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(r.out.rfind("start: invalid: pillar collides with ball", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("\ngoal: invalid: "), std::string::npos) << r.out;
-  EXPECT_EQ(r.err, "");
+  // Valid, but 100 m looks like 100 mm: a warning, not an error.
+  EXPECT_NE(r.err.find("warning: slab: size 100 m: millimetres? (0.1 m)\n"), std::string::npos)
+      << r.err;
 }
 
 TEST_F(CheckCli, OnlyRegularFilesAreRead) {

@@ -90,17 +90,17 @@ Sast::Sast(const Problem& problem, SastParams params)
 Sast::~Sast() = default;
 
 std::optional<std::string> Sast::invalidity(const Arrangement& a) {
-  CollisionReport collision;
-  if (!sim_.collisionFree(a, &collision)) {
-    return fmt::format("{} and {} intersect ({:.1f} mm deep)", collision.a, collision.b,
-                       collision.depth * 1e3);
+  // `sast check`'s judgement (judgeArrangement()): the same verdict as every vertex the search
+  // adds gets, and the same displacement as `check` reports.
+  const ArrangementJudgement j = judgeArrangement(problem_, a, sim_.options());
+  if (!j.collision_free) {
+    return fmt::format("{} and {} intersect ({:.1f} mm deep)", j.collision.a, j.collision.b,
+                       j.collision.depth * 1e3);
   }
-  // Judged as every vertex the search adds (stableUntilRest(): early acceptance at rest).
-  StabilityReport stability;
-  if (!sim_.stableUntilRest(a, &stability)) {
+  if (!j.stable) {
     return fmt::format("not stable: {} moves {:.1f} mm within {} s",
-                       problem_.objects()[static_cast<std::size_t>(stability.object)].name,
-                       stability.displacement * 1e3, problem_.physics().settle_time);
+                       problem_.objects()[static_cast<std::size_t>(j.moved.object)].name,
+                       j.moved.displacement * 1e3, problem_.physics().settle_time);
   }
   return std::nullopt;
 }

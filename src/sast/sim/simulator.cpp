@@ -614,4 +614,14 @@ std::optional<Arrangement> Simulator::settle(const Arrangement& a, double max_ti
   return std::nullopt;
 }
 
+ArrangementJudgement judgeArrangement(const Problem& problem, const Arrangement& a,
+                                      SimulatorOptions options) {
+  options.early_exit = false;
+  Simulator sim(problem, options);
+  ArrangementJudgement j;
+  j.collision_free = sim.collisionFree(a, &j.collision);
+  if (j.collision_free) j.stable = sim.stableUntilRest(a, &j.moved);
+  return j;
+}
+
 }  // namespace sast

@@ -212,4 +212,21 @@ class Simulator {
   double stability_time_ = 0;
 };
 
+/// The one judgement of a whole arrangement, shared by `sast check` (checkArrangement(),
+/// validate/problem_check.h) and the planner's start and goal (Sast::solve()): collision-free,
+/// then (only when it is) stable as the planner judges every vertex of its trees
+/// (stableUntilRest(): early acceptance at rest), simulated without the early exit, so that an
+/// unstable arrangement's `moved` is how far its object that moved most went within the whole
+/// settle time, the same number wherever it is reported.
+struct ArrangementJudgement {
+  bool collision_free = true;
+  CollisionReport collision;  ///< when not collision_free: the deepest colliding pair
+  bool stable = true;
+  StabilityReport moved;  ///< when not stable: the object that moved most, and how far (m)
+};
+
+/// judges `a` with a simulator of its own, of `options` but for the early exit (see above).
+ArrangementJudgement judgeArrangement(const Problem& problem, const Arrangement& a,
+                                      SimulatorOptions options = {});
+
 }  // namespace sast
