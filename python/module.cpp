@@ -93,8 +93,13 @@ void bindData(py::module_& m) {
       .def_property_readonly("start", &Problem::start, "The start arrangement: a pose per object.")
       .def_property_readonly("goal", &Problem::goal, "The goal arrangement: a pose per object.")
       .def_property_readonly(
-          "robot_start", [](const Problem& p) { return p.robot().start; },
-          "q_start, one value per arm joint.")
+          "robot_start",
+          [](const Problem& p) {
+            const std::vector<double>& q = p.robot().start;
+            return JointVector(
+                Eigen::Map<const JointVector>(q.data(), static_cast<Eigen::Index>(q.size())));
+          },
+          "q_start, one value per arm joint (rad; m for a prismatic joint).")
       .def("object_index", &Problem::objectIndex, "name"_a,
            "Index of the object called `name`, or -1.")
       .def("__repr__", [](const Problem& p) {
@@ -217,21 +222,40 @@ void bindTiming(py::module_& m) {
       "paths within the robot's joint velocity and acceleration limits (docs/motion.md).");
   Params<TrajectoryExportParams>(m, "TrajectoryExportParams",
                                  "How a timed plan's trajectory is exported.");
+  // As `sast trajectory`: an untimed plan is timed first (TimingParams), for which the
+  // problem is needed.
+  const auto timed = [](const Plan& plan, const Problem* problem, const TimingParams& timing,
+                        const char* fn) {
+    if (!plan.timing.empty()) return plan;
+    if (!problem)
+      throw InputError(std::string(fn) +
+                       ": the plan is untimed: pass problem= to time it (time_plan()), as `sast "
+                       "trajectory` does");
+    return timedPlan(*problem, plan, timing);
+  };
   m.def(
       "trajectory_to_ros",
-      [](const Plan& plan, bool json, const TrajectoryExportParams& params, const py::kwargs& kw) {
-        return trajectoryToRos(plan, json, Params<TrajectoryExportParams>::with(params, kw));
+      [timed](const Plan& plan, bool json, const TrajectoryExportParams& params,
+              const Problem* problem, const TimingParams& timing, const py::kwargs& kw) {
+        return trajectoryToRos(timed(plan, problem, timing, "trajectory_to_ros"), json,
+                               Params<TrajectoryExportParams>::with(params, kw));
       },
-      "plan"_a, "json"_a = false, "params"_a = TrajectoryExportParams{},
+      "plan"_a, "json"_a = false, "params"_a = TrajectoryExportParams{}, "problem"_a = nullptr,
+      "timing"_a = TimingParams{},
       "The timed plan as a ROS 2 trajectory_msgs/JointTrajectory, YAML or JSON text "
-      "(`sast trajectory`).");
+      "(`sast trajectory`); an untimed plan is timed first with `timing`, as `sast trajectory` "
+      "does, which needs its `problem`.");
   m.def(
       "trajectory_to_csv",
-      [](const Plan& plan, const TrajectoryExportParams& params, const py::kwargs& kw) {
-        return trajectoryToCsv(plan, Params<TrajectoryExportParams>::with(params, kw));
+      [timed](const Plan& plan, const TrajectoryExportParams& params, const Problem* problem,
+              const TimingParams& timing, const py::kwargs& kw) {
+        return trajectoryToCsv(timed(plan, problem, timing, "trajectory_to_csv"),
+                               Params<TrajectoryExportParams>::with(params, kw));
       },
-      "plan"_a, "params"_a = TrajectoryExportParams{},
-      "The timed plan as CSV text (`sast trajectory --format csv`).");
+      "plan"_a, "params"_a = TrajectoryExportParams{}, "problem"_a = nullptr,
+      "timing"_a = TimingParams{},
+      "The timed plan as CSV text (`sast trajectory --format csv`); an untimed plan is timed "
+      "first, as by trajectory_to_ros().");
 }
 
 void bindPlanner(py::module_& m) {
@@ -491,12 +515,47 @@ void bindCheck(py::module_& m) {
         return "<sast.ArrangementVerdict " + v.message + ">";
       });
 
+  py::class_<PlacementVerdict> placement(
+      m, "PlacementVerdict", "check()'s verdict on one object at its start or its goal pose.");
+  Fields<PlacementVerdict>(placement, "PlacementVerdict")
+      .readonly("inside_workspace", &PlacementVerdict::inside_workspace,
+                "its centre within the problem's workspace box")
+      .readonly("outside", &PlacementVerdict::outside, "when not inside: which bound it passes (m)")
+      .readonly("graspable", &PlacementVerdict::graspable,
+                "a grasp with a reachable (IK), collision-free and executable configuration, "
+                "as the planner needs")
+      .readonly("grasp", &PlacementVerdict::grasp,
+                "when graspable: the TCP pose in the object's frame (m)")
+      .readonly("approach", &PlacementVerdict::approach,
+                "when graspable: \"from above\", \"from the side\" or \"from below\"")
+      .readonly("why", &PlacementVerdict::why, "when not graspable: why not");
+  py::class_<ObjectVerdict> object(
+      m, "ObjectVerdict",
+      "check()'s verdict on one object: inside the workspace and, when it moves, graspable at "
+      "start and goal. True when valid.");
+  Fields<ObjectVerdict>(object, "ObjectVerdict")
+      .readonly("name", &ObjectVerdict::name)
+      .readonly("moves", &ObjectVerdict::moves, "its goal pose is not its start pose")
+      .readonly("grasps", &ObjectVerdict::grasps, "the gripper's grasps of its shape")
+      .readonly("start", &ObjectVerdict::start)
+      .readonly("goal", &ObjectVerdict::goal)
+      .readonly("warnings", &ObjectVerdict::warnings,
+                "sizes or a mass that look like millimetres or grams");
+  object.def_property_readonly("valid", &ObjectVerdict::valid)
+      .def_property_readonly("message", &ObjectVerdict::message,
+                             "the line `sast check` prints after the object's name")
+      .def("__bool__", &ObjectVerdict::valid)
+      .def("__repr__", [](const ObjectVerdict& v) {
+        return "<sast.ObjectVerdict " + v.name + " " + v.message() + ">";
+      });
+
   py::class_<ProblemVerdict> problem(m, "ProblemVerdict",
-                                     "check()'s verdicts on the start and the goal. True when "
-                                     "both are valid.");
+                                     "check()'s verdicts on the start, the goal and each object. "
+                                     "True when all are valid.");
   Fields<ProblemVerdict>(problem, "ProblemVerdict")
       .readonly("start", &ProblemVerdict::start)
-      .readonly("goal", &ProblemVerdict::goal);
+      .readonly("goal", &ProblemVerdict::goal)
+      .readonly("objects", &ProblemVerdict::objects, "one ObjectVerdict per object");
   problem.def_property_readonly("valid", &ProblemVerdict::valid)
       .def("__bool__", &ProblemVerdict::valid)
       .def("__repr__", [](const ProblemVerdict& v) {
@@ -504,9 +563,10 @@ void bindCheck(py::module_& m) {
       });
 
   m.def("check", &checkProblem, "problem"_a, py::call_guard<py::gil_scoped_release>(),
-        "`sast check`: whether the start and goal arrangements are collision-free and stable "
-        "(a ProblemVerdict), each judged on a thread of its own, without the GIL (Ctrl-C takes "
-        "effect when the check returns).");
+        "`sast check`: whether the problem could be solved (a ProblemVerdict): the start and "
+        "goal arrangements collision-free and stable, each judged on a thread of its own, and "
+        "each object inside the workspace and graspable at start and goal; without the GIL "
+        "(Ctrl-C takes effect when the check returns).");
   m.def("check_arrangement", &checkArrangement, "problem"_a, "arrangement"_a,
         py::call_guard<py::gil_scoped_release>(),
         "check()'s verdict on any arrangement of the problem's objects (a pose per object).");
@@ -581,7 +641,7 @@ void bindParameters(py::module_& m) {
 }  // namespace
 }  // namespace sast
 
-PYBIND11_MODULE(sast, m) {
+PYBIND11_MODULE(_sast, m) {
   m.doc() =
       "sast: Stable Arrangement Search Trees, object rearrangement planning with an embedded "
       "physics simulator (docs/python.md).";

@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <deque>
 #include <exception>
+#include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "fields.h"
@@ -61,7 +63,12 @@ class Params {
                  "]" + (info.unit[0] ? std::string(" ") + info.unit : "") +
                  (info.zero_allowed ? ", or 0" : "");
         }
-        field(info.name, member, docs().emplace_back(std::move(doc)).c_str());
+        const char* d = docs().emplace_back(std::move(doc)).c_str();
+        using M = std::remove_reference_t<decltype(std::declval<T&>().*member)>;
+        if constexpr (std::is_integral_v<M> && !std::is_same_v<M, bool>)
+          integer(info, member, d);
+        else
+          field(info.name, member, d);
       };
       Described<T>::fields(bind);
     }
@@ -80,9 +87,40 @@ class Params {
     return *this;
   }
 
+  /// A read-write integer attribute whose setter raises ValueError, in the words of the
+  /// library's range check (paramError()), for an int outside M's range or the field's, where
+  /// pybind11 would raise a TypeError for a negative value of an unsigned field.
+  template <class M>
+  void integer(const ParamInfo& info, M T::*member, const char* doc) {
+    const std::string name = info.name;
+    cls_.def_property(
+        info.name, [member](const T& self) { return self.*member; },
+        [member, info, name](T& self, const py::object& value) {
+          if (py::isinstance<py::int_>(value) && !py::isinstance<py::bool_>(value)) {
+            const py::int_ big(value);
+            const bool fits = big >= py::int_(std::numeric_limits<M>::min()) &&
+                              big <= py::int_(std::numeric_limits<M>::max());
+            std::string why = paramError(big.template cast<double>(), info);
+            if (why.empty() && !fits)
+              why = py::repr(value).template cast<std::string>() + " does not fit its type";
+            if (!why.empty()) throw py::value_error(name_() + "." + name + ": " + why);
+          }
+          try {
+            self.*member = value.template cast<M>();
+          } catch (const py::cast_error&) {
+            throw py::type_error(name_() + "." + name + ": expected an int, got " +
+                                 py::repr(py::type::handle_of(value)).template cast<std::string>());
+          }
+        },
+        doc);
+    fields().push_back(info.name);
+  }
+
   /// `params` changed by `values` (keys named after fields; TypeError for any other).
+  /// A copy is changed: py::cast of `params` itself would give back the Python object that
+  /// holds it (a default argument's, say) and change that one for every later call.
   static T with(const T& params, const py::dict& values) {
-    py::object self = py::cast(params);
+    py::object self = py::cast(T(params));
     for (const auto& item : values) {
       const std::string key = py::str(item.first);
       if (std::find(fields().begin(), fields().end(), key) == fields().end())

@@ -2,6 +2,7 @@
 """Solving, simplifying, validating, plan files and the HTML replay, on real problems."""
 import json
 
+import numpy as np
 import pytest
 
 import sast
@@ -23,7 +24,9 @@ def test_solve_gives_a_valid_plan_and_its_statistics(swap2, swap2_solved):
     assert str(result.profile).startswith("time (s): ")
     step = plan.steps[0]
     assert step.object in (0, 1)
-    assert all(len(q) == 7 for q in step.transit + step.transfer)
+    for path in step.transit, step.transfer:  # waypoints: one row each
+        assert isinstance(path, np.ndarray) and path.dtype == np.float64
+        assert path.ndim == 2 and path.shape[0] >= 2 and path.shape[1] == 7
     assert set(step.grasp) == {"xyz", "quat"}
 
 
@@ -61,13 +64,14 @@ def test_plan_files_round_trip_and_sast_validate_accepts_them(swap2, swap2_solve
     with open(path) as f:
         assert f.read() == plan.to_json(swap2)
     loaded = sast.Plan.load(path, swap2)
-    assert [s.transit + s.transfer for s in loaded.steps] == [
-        s.transit + s.transfer for s in plan.steps]
+    for a, b in zip(loaded.steps, plan.steps, strict=True):
+        np.testing.assert_array_equal(a.transit, b.transit)
+        np.testing.assert_array_equal(a.transfer, b.transfer)
     assert [s.object for s in loaded.steps] == [s.object for s in plan.steps]
     assert loaded.joint_names == plan.joint_names and loaded.seed == plan.seed
     assert len(loaded.arrangements) == len(plan.arrangements)
     parsed = sast.Plan.from_json(plan.to_json(swap2), swap2)
-    assert parsed.steps[0].transit == plan.steps[0].transit
+    np.testing.assert_array_equal(parsed.steps[0].transit, plan.steps[0].transit)
     assert_valid(swap2, loaded)
     status, out, _ = run_sast("validate", data("planner/swap2.yaml"), path)
     assert (status, out) == (0, f"valid: {len(plan.steps)} steps\n")

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Problems from files, YAML text, dicts and the generators; parameters; errors."""
+import numpy as np
 import pytest
 
 import sast
@@ -12,9 +13,27 @@ def test_load_gives_the_problem_file(swap2):
     assert swap2.obstacle_names == ["table"]
     assert swap2.object_index("c1") == 1
     assert swap2.object_index("nope") == -1
-    assert swap2.start[0] == {"xyz": [0.5, -0.1, 0.025], "quat": [0.0, 0.0, 0.0, 1.0]}
-    assert swap2.goal[0]["xyz"] == [0.5, 0.1, 0.025]
-    assert swap2.robot_start == [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+    start = swap2.start[0]
+    assert set(start) == {"xyz", "quat"}
+    assert all(isinstance(v, np.ndarray) and v.dtype == np.float64 for v in start.values())
+    np.testing.assert_array_equal(start["xyz"], [0.5, -0.1, 0.025])
+    np.testing.assert_array_equal(start["quat"], [0.0, 0.0, 0.0, 1.0])
+    np.testing.assert_array_equal(swap2.goal[0]["xyz"], [0.5, 0.1, 0.025])
+    q = swap2.robot_start
+    assert isinstance(q, np.ndarray) and q.dtype == np.float64 and q.shape == (7,)
+    np.testing.assert_array_equal(q, [0, -0.785, 0, -2.356, 0, 1.571, 0.785])
+
+
+def test_poses_in_are_dicts_of_sequences_or_4x4_matrices(swap2):
+    place = [0.5, 0.1, 0.025]
+    as_lists = [{"xyz": place}, {"xyz": [0.5, -0.1, 0.025], "rpy": [0, 0, 0]}]
+    as_arrays = [{"xyz": np.array(place), "quat": np.array([0.0, 0, 0, 1])},
+                 np.eye(4) + np.pad(np.array([[0.5], [-0.1], [0.025]]), ((0, 1), (3, 0)))]
+    for arrangement in as_lists, as_arrays:
+        verdict = sast.check_arrangement(swap2, arrangement)
+        assert verdict, verdict.message
+    with pytest.raises(TypeError):
+        sast.check_arrangement(swap2, [{"xyz": [0.5, 0.1]}, {"xyz": place}])  # 2 values
 
 
 def test_yaml_dict_and_file_give_the_same_problem(swap2, tmp_path):
@@ -84,7 +103,17 @@ def test_parameters_are_the_structs_fields():
     assert sast.ValidateParams(execute=False).pose_tolerance == 1e-4
     with pytest.raises(TypeError, match="unexpected keyword argument 'timeout'"):
         sast.SastParams(timeout=3)
+    # As `sast plan --seed -1` and --timeout 0 are refused: a ValueError in the range check's
+    # words (the library's constructors check the same ranges: core/params.h).
+    with pytest.raises(ValueError, match=r"^SastParams.seed: -1 is outside the valid range"):
+        sast.SastParams(seed=-1)
+    with pytest.raises(ValueError, match="^SastParams.seed: 18446744073709551616 does not fit"):
+        sast.SastParams(seed=2**64)
     with pytest.raises(TypeError):
-        sast.SastParams(seed=-1)  # `sast plan --seed -1` is refused too
+        sast.SastParams(seed="1")
+    with pytest.raises(sast.InputError, match="time_limit.*outside the valid range"):
+        sast.Sast(sast.Problem.load(data("planner/swap2.yaml")), time_limit=0)
+    status, _, err = run_sast("plan", data("planner/swap2.yaml"), "--timeout", "0")
+    assert status != 0 and "outside the valid range" in err
     with pytest.raises(TypeError, match="SimplifyParams.*'seed'"):
         sast.SimplifyParams(seed=1)

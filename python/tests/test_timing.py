@@ -3,6 +3,7 @@
 timing, the exports as `sast trajectory` writes them."""
 import json
 
+import numpy as np
 import pytest
 
 import sast
@@ -20,7 +21,8 @@ def test_time_plan_gives_one_timing_per_step_within_the_limits(swap2, timed):
     assert len(timed.timing) == len(timed.steps)
     assert timed.duration == timed.timing[-1].open.end > 0
     first = timed.timing[0]
-    assert first.transit[0].time == 0 and first.transit[0].velocity == [0.0] * 7
+    assert first.transit[0].time == 0 and not first.transit[0].velocity.any()
+    assert first.transit[0].position.shape == (7,)
     assert first.close.start == first.transit[-1].time
     assert first.close.end - first.close.start == sast.TimingParams().gripper_time
     assert first.transfer[0].time == first.close.end
@@ -71,6 +73,11 @@ def test_exports_are_what_sast_trajectory_writes(swap2, timed, tmp_path, fmt):
         assert message["joint_names"] == timed.joint_names
         last = message["points"][-1]["time_from_start"]
         assert last["sec"] + last["nanosec"] * 1e-9 == pytest.approx(timed.duration, abs=1e-9)
+    # Keywords change a copy of the parameters, not the default argument's object: a later call
+    # without them has the defaults again.
+    assert sast.TrajectoryExportParams().period != 0.1
+    assert sast.trajectory_to_csv(timed) == sast.trajectory_to_csv(timed,
+                                                                   sast.TrajectoryExportParams())
 
 
 def flat(params, prefix=""):
@@ -118,3 +125,19 @@ def test_the_plan_file_records_every_parameter_of_the_run(swap2, tmp_path):
     plan.record_parameters(sast.run_parameters(sast.TimingParams()))
     assert dict(plan.parameters)["timing.velocity_scale"] == 1.0
     assert len(plan.parameters) == len(expected)
+
+
+def test_an_untimed_plan_is_timed_for_export_as_sast_trajectory_does(swap2, swap2_solved,
+                                                                     tmp_path):
+    untimed = sast.Plan.from_json(swap2_solved.plan.to_json(swap2), swap2)
+    untimed.timing = []
+    path = str(tmp_path / "untimed.json")
+    untimed.save(path, swap2)
+    untimed = sast.Plan.load(path, swap2)  # what `sast trajectory` reads, to the last bit
+    for fmt, export in ("ros-yaml", sast.trajectory_to_ros), ("csv", sast.trajectory_to_csv):
+        status, out, err = run_sast("trajectory", data("planner/swap2.yaml"), path, "--format",
+                                    fmt, "--velocity-scale", "0.5")
+        assert status == 0, err
+        assert export(untimed, problem=swap2, timing=sast.TimingParams(velocity_scale=0.5)) == out
+        with pytest.raises(sast.InputError, match="untimed: pass problem="):
+            export(untimed)

@@ -46,8 +46,7 @@ void addTrajectory(CLI::App& app, int& status) {
   cmd->callback([opts, &status] {
     if (!opts->output.empty()) checkOutputPath(opts->output, "--output");
     const Problem problem = loadProblem(opts->problem);
-    Plan plan = loadPlan(opts->plan, problem);
-    if (plan.timing.empty()) plan.timing = timePlan(problem, plan, opts->timing);
+    const Plan plan = timedPlan(problem, loadPlan(opts->plan, problem), opts->timing);
     const std::string text = opts->format == "csv"
                                  ? trajectoryToCsv(plan, opts->params)
                                  : trajectoryToRos(plan, opts->format == "ros-json", opts->params);

@@ -166,4 +166,9 @@ std::vector<StepTiming> timePlan(const Problem& problem, const Plan& plan,
   return timePlan(problem, Robot(problem.robot()), plan, params);
 }
 
+Plan timedPlan(const Problem& problem, Plan plan, const TimingParams& params) {
+  if (plan.timing.empty()) plan.timing = timePlan(problem, plan, params);
+  return plan;
+}
+
 }  // namespace sast

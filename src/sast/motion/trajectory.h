@@ -59,4 +59,8 @@ std::vector<StepTiming> timePlan(const Problem& problem, const Robot& robot, con
 std::vector<StepTiming> timePlan(const Problem& problem, const Plan& plan,
                                  const TimingParams& params = {});
 
+/// `plan` with its timing, timed by timePlan() with `params` when it has none (an untimed
+/// plan): what `sast trajectory` and the module's trajectory_to_ros()/_csv() export.
+Plan timedPlan(const Problem& problem, Plan plan, const TimingParams& params = {});
+
 }  // namespace sast
