@@ -11,6 +11,20 @@
 
 namespace sast {
 
+// CSI sequences: ESC '[', parameters, one final character in '@'..'~'.
+std::string withoutAnsi(const std::string& line) {
+  std::string out;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (line[i] == '\033' && i + 1 < line.size() && line[i + 1] == '[') {
+      i += 2;
+      while (i < line.size() && !(line[i] >= '@' && line[i] <= '~')) ++i;
+      continue;
+    }
+    out += line[i];
+  }
+  return out;
+}
+
 void withCerrLogged(const std::function<void()>& f) {
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
@@ -22,7 +36,8 @@ void withCerrLogged(const std::function<void()>& f) {
       std::cerr.rdbuf(buffer);
       std::istringstream lines(captured.str());
       for (std::string line; std::getline(lines, line);)
-        if (!line.empty()) spdlog::debug("dart: {}", line);
+        if (const std::string text = withoutAnsi(line); !text.empty())
+          spdlog::debug("dart: {}", text);
     }
   } restore{std::cerr.rdbuf(captured.rdbuf()), captured};
   f();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 namespace sast {
 
@@ -17,6 +18,10 @@ namespace sast {
 /// every caller goes through one lock, so that two threads never swap its buffer at once, and
 /// the buffer is restored even when `f` throws.
 void withCerrLogged(const std::function<void()>& f);
+
+/// `line` without ANSI escape sequences (the colours DART gives its warnings), so that the log
+/// stays plain text in a file; withCerrLogged() logs DART's lines through it.
+std::string withoutAnsi(const std::string& line);
 
 /// Makes spdlog's default logger write bare messages ("%v") to stderr, as a logger named "sast",
 /// unless an application installed a default logger of its own: spdlog's own (unnamed) writes
