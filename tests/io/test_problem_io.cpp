@@ -105,6 +105,21 @@ TEST(ProblemIo, RoundTripGivesTheSameProblem) {
   std::filesystem::remove(path);
 }
 
+// Numbers are written in the fewest digits that read back exactly: 0.05, not
+// 0.050000000000000003; 0.1 + 0.2 keeps its 17 digits, since 0.3 is another double.
+TEST(ProblemIo, WritesTheShortestNumbersThatReadBackExactly) {
+  Problem::Data d = loadProblem(std::string(SAST_TEST_DATA) + "/planner/swap2.yaml").data();
+  d.objects[0].mass = 0.1 + 0.2;
+  const std::string text = problemToYaml(Problem(d));
+  EXPECT_NE(text.find("size: [0.05, 0.05, 0.05]"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0.050000000000000003"), std::string::npos) << text;
+  EXPECT_NE(text.find("start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]"), std::string::npos);
+  EXPECT_NE(text.find("mass: 0.30000000000000004"), std::string::npos) << text;
+  const Problem back = parseProblem(text, "back.yaml");
+  EXPECT_EQ(back.objects()[0].mass, 0.1 + 0.2);
+  EXPECT_EQ(problemToYaml(back), text);
+}
+
 TEST(ProblemIo, UrdfRobotPathIsRelativeToTheFile) {
   const std::string yaml = edited("model: panda", R"(urdf: robots/arm.urdf
   arm_joints: [j1, j2]

@@ -3,13 +3,17 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <set>
 #include <sstream>
+#include <string>
+#include <system_error>
 
 #include "sast/core/error.h"
 #include "sast/core/limits.h"
@@ -342,8 +346,24 @@ Problem parseDocument(const YAML::Node& root, const fs::path& base_dir) {
 
 // ---- writing ----
 
+/// `v` as the fewest digits that read back as the same double (0.05, not 0.050000000000000003):
+/// std::to_chars' shortest round-trip form, emitted as a plain YAML scalar.
+std::string num(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
+}
+
+/// A flow sequence of numbers.
+template <class Values>
+void emitNumbers(YAML::Emitter& e, const Values& values) {
+  e << YAML::Flow << YAML::BeginSeq;
+  for (const double v : values) e << num(v);
+  e << YAML::EndSeq;
+}
+
 void emitVec(YAML::Emitter& e, const Eigen::Vector3d& v) {
-  e << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+  emitNumbers(e, std::initializer_list<double>{v.x(), v.y(), v.z()});
 }
 
 void emitPose(YAML::Emitter& e, const Pose& p) {
@@ -351,8 +371,8 @@ void emitPose(YAML::Emitter& e, const Pose& p) {
   emitVec(e, p.translation());
   if (!p.linear().isIdentity(0.0)) {
     const Eigen::Quaterniond q(p.linear());
-    e << YAML::Key << "quat" << YAML::Value << YAML::Flow << YAML::BeginSeq << q.x() << q.y()
-      << q.z() << q.w() << YAML::EndSeq;
+    e << YAML::Key << "quat" << YAML::Value;
+    emitNumbers(e, std::initializer_list<double>{q.x(), q.y(), q.z(), q.w()});
   }
   e << YAML::EndMap;
 }
@@ -365,11 +385,11 @@ void emitShape(YAML::Emitter& e, const Shape& s) {
       emitVec(e, s.size);
       break;
     case Shape::Type::Sphere:
-      e << YAML::Key << "radius" << YAML::Value << s.radius;
+      e << YAML::Key << "radius" << YAML::Value << num(s.radius);
       break;
     case Shape::Type::Cylinder:
-      e << YAML::Key << "radius" << YAML::Value << s.radius << YAML::Key << "length" << YAML::Value
-        << s.length;
+      e << YAML::Key << "radius" << YAML::Value << num(s.radius) << YAML::Key << "length"
+        << YAML::Value << num(s.length);
       break;
   }
 }
@@ -415,7 +435,6 @@ Problem loadProblem(const std::string& path) {
 
 std::string problemToYaml(const Problem& p) {
   YAML::Emitter e;
-  e.SetDoublePrecision(17);
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << p.name();
   const RobotSpec& r = p.robot();
@@ -431,8 +450,9 @@ std::string problemToYaml(const Problem& p) {
     if (r.gripper) {
       e << YAML::Key << "gripper" << YAML::Value << YAML::Flow << YAML::BeginMap;
       if (r.gripper->max_opening > 0)
-        e << YAML::Key << "max_opening" << YAML::Value << r.gripper->max_opening;
-      e << YAML::Key << "finger_depth" << YAML::Value << r.gripper->finger_depth << YAML::EndMap;
+        e << YAML::Key << "max_opening" << YAML::Value << num(r.gripper->max_opening);
+      e << YAML::Key << "finger_depth" << YAML::Value << num(r.gripper->finger_depth)
+        << YAML::EndMap;
     }
     if (!r.fingers.empty()) e << YAML::Key << "fingers" << YAML::Value << YAML::Flow << r.fingers;
     if (!r.srdf.empty()) e << YAML::Key << "srdf" << YAML::Value << r.srdf;
@@ -444,13 +464,15 @@ std::string problemToYaml(const Problem& p) {
   }
   e << YAML::Key << "base" << YAML::Value;
   emitPose(e, r.base);
-  e << YAML::Key << "start" << YAML::Value << YAML::Flow << r.start;
+  e << YAML::Key << "start" << YAML::Value;
+  emitNumbers(e, r.start);
   e << YAML::EndMap;
   const PhysicsParams& ph = p.physics();
   e << YAML::Key << "physics" << YAML::Value << YAML::BeginMap << YAML::Key << "time_step"
-    << YAML::Value << ph.time_step << YAML::Key << "settle_time" << YAML::Value << ph.settle_time
-    << YAML::Key << "displacement_tolerance" << YAML::Value << ph.displacement_tolerance
-    << YAML::Key << "friction" << YAML::Value << ph.friction << YAML::EndMap;
+    << YAML::Value << num(ph.time_step) << YAML::Key << "settle_time" << YAML::Value
+    << num(ph.settle_time) << YAML::Key << "displacement_tolerance" << YAML::Value
+    << num(ph.displacement_tolerance) << YAML::Key << "friction" << YAML::Value << num(ph.friction)
+    << YAML::EndMap;
   e << YAML::Key << "workspace" << YAML::Value << YAML::BeginMap << YAML::Key << "min"
     << YAML::Value;
   emitVec(e, p.workspace().min);
@@ -470,7 +492,7 @@ std::string problemToYaml(const Problem& p) {
   for (const Object& o : p.objects()) {
     e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << o.name;
     emitShape(e, o.shape);
-    e << YAML::Key << "mass" << YAML::Value << o.mass;
+    e << YAML::Key << "mass" << YAML::Value << num(o.mass);
     if (o.symmetry != Symmetry::None)
       e << YAML::Key << "symmetry" << YAML::Value << symmetryName(o.symmetry);
     e << YAML::EndMap;
