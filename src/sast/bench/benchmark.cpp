@@ -205,7 +205,8 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
                        ? static_cast<double>(memory_after - memory_before) / (1024.0 * 1024.0)
                        : 0.0;
         if (result.status == SastStatus::Solved) {
-          r.raw_valid = validatePlan(problem, result.plan).valid;
+          // The interrupt stops the validation's replay too (it can take longer than the run).
+          r.raw_valid = validatePlan(problem, result.plan, {}, interrupt).valid;
           r.valid = r.raw_valid;
         }
         if (result.status == SastStatus::Solved && params_.simplify) {
@@ -214,7 +215,7 @@ BenchExperiment Benchmark::run(const std::atomic<bool>* interrupt, ProgressFn pr
           SimplifyReport report;
           result.plan =
               PlanSimplifier(problem, simplify).simplify(result.plan, seed, &report, interrupt);
-          r.valid = validatePlan(problem, result.plan).valid;
+          r.valid = validatePlan(problem, result.plan, {}, interrupt).valid;
           r.simplify_tried = report.tried;
           r.simplify_stability_checks = report.stability_checks;
           r.simplify_motion_plans = report.motion_plans;
