@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -47,27 +48,52 @@ nlohmann::json summaryJson(const PlanOptions& opts, const Problem& problem,
   const PlanStats& stats = result.plan.stats;
   const bool solved = result.status == SastStatus::Solved;
   nlohmann::json times = nlohmann::json::object(), counts = nlohmann::json::object();
-  for (const auto& [name, value] : profileTimes(result.profile)) times[name] = value;
+  // JSON keys without spaces ("sample wait" is "sample_wait"); the bench logs keep the
+  // profile's own names.
+  for (auto [name, value] : profileTimes(result.profile)) {
+    std::replace(name.begin(), name.end(), ' ', '_');
+    times[name] = value;
+  }
   for (const auto& [name, value] : profileCounts(result.profile)) counts[name] = value;
   const nlohmann::json null(nullptr);
   const auto ifSolved = [&](const nlohmann::json& v) { return solved ? v : null; };
   const auto path = [&](const std::string& p) { return p.empty() ? null : ifSolved(p); };
-  return {{"problem", problem.name()},
-          {"status", statusName(result.status)},
-          {"reason", result.reason},
-          {"seed", seed},
-          {"solve_time", stats.solve_time},
-          {"simplify_time", stats.simplify_time},
-          {"raw_length", stats.raw_length},
-          {"length", ifSolved(stats.length)},
-          {"duration", ifSolved(duration(result.plan.timing))},
-          {"nodes", stats.nodes},
-          {"stability_checks", stats.stability_checks},
-          {"motion_plans", stats.motion_plans},
-          {"motion_checks", !opts.no_motion_checks},
-          {"plan_file", path(opts.output)},
-          {"html_file", path(opts.html)},
-          {"profile", {{"time", times}, {"count", counts}}}};
+  return versioned({{"problem", problem.name()},
+                    {"status", statusName(result.status)},
+                    {"reason", result.reason},
+                    {"seed", seed},
+                    {"solve_time", stats.solve_time},
+                    {"simplify_time", stats.simplify_time},
+                    {"raw_length", stats.raw_length},
+                    {"length", ifSolved(stats.length)},
+                    {"duration", ifSolved(duration(result.plan.timing))},
+                    {"nodes", stats.nodes},
+                    {"stability_checks", stats.stability_checks},
+                    {"motion_plans", stats.motion_plans},
+                    {"motion_checks", !opts.no_motion_checks},
+                    {"plan_file", path(opts.output)},
+                    {"html_file", path(opts.html)},
+                    {"profile", {{"time", times}, {"count", counts}}}},
+                   "sast-plan-summary/1.0");
+}
+
+/// The exit status of a `sast plan` that ended with `status` (docs/formats.md): solved, invalid,
+/// timed out, failed (motions infeasible) and interrupted each their own.
+int exitStatus(SastStatus status) {
+  switch (status) {
+    case SastStatus::Solved:
+      return kOk;
+    case SastStatus::InvalidStart:
+    case SastStatus::InvalidGoal:
+      return kInvalid;
+    case SastStatus::Timeout:
+      return kNoPlan;
+    case SastStatus::MotionsInfeasible:
+      return kFailed;
+    case SastStatus::Interrupted:
+      return kInterrupted;
+  }
+  return kInternal;
 }
 
 /// The --set KEY=VALUE of `sets` applied: "simplify.K" to `simplify`, "timing.K" to `timing`
@@ -138,14 +164,18 @@ int runPlan(const PlanOptions& opts) {
   if (result.status == SastStatus::Solved) {
     result.plan.timing = timePlan(problem, result.plan, timing);
     recordParameters(result.plan, runParameters(timing));
-    if (!opts.output.empty()) savePlan(result.plan, problem, opts.output);
-    if (!opts.html.empty()) saveHtmlView(problem, &result.plan, opts.html);
+    if (!opts.output.empty()) {
+      savePlan(result.plan, problem, opts.output);
+      spdlog::info("wrote {}", opts.output);
+    }
+    if (!opts.html.empty()) {
+      saveHtmlView(problem, &result.plan, opts.html);
+      spdlog::info("wrote {}", opts.html);
+    }
   }
   if (opts.json) {
     std::cout << summaryJson(opts, problem, result, params.seed).dump(2) << "\n";
-    const bool invalid =
-        result.status == SastStatus::InvalidStart || result.status == SastStatus::InvalidGoal;
-    return result.status == SastStatus::Solved ? kOk : invalid ? kInvalid : kNoPlan;
+    return exitStatus(result.status);
   }
   switch (result.status) {
     case SastStatus::Solved:
@@ -166,14 +196,14 @@ int runPlan(const PlanOptions& opts) {
           "no plan for {}: arrangement plan of {} steps found in {:.1f} s, motions planned "
           "afterwards infeasible: {} ({})\n",
           problem.name(), result.plan.steps.size(), stats.solve_time, result.reason, counts);
-      return kNoPlan;
+      return exitStatus(result.status);
     case SastStatus::Timeout:
     case SastStatus::Interrupted:
       break;
   }
   std::cout << fmt::format("no plan for {} ({}) after {:.1f} s: {} ({})\n", problem.name(),
                            statusName(result.status), stats.solve_time, result.reason, counts);
-  return kNoPlan;
+  return exitStatus(result.status);
 }
 
 }  // namespace

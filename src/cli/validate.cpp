@@ -58,7 +58,8 @@ void addValidate(CLI::App& app, int& status) {
     const ValidationResult r = validatePlan(problem, plan, opts->params);
     status = r.valid ? kOk : kInvalid;
     if (opts->json) {
-      std::cout << json(r, plan, opts->params.execute).dump(2) << "\n";
+      std::cout << versioned(json(r, plan, opts->params.execute), "sast-validate/1.0").dump(2)
+                << "\n";
       return;
     }
     if (r.valid) {

@@ -63,6 +63,8 @@ TEST_F(PlanCli, SolvesAndWritesAPlanThatLoads) {
       plan(kData + "swap2.yaml --seed 1 --timeout 120 -o " + plan_file + " --html " + html_file), 0)
       << out;
   EXPECT_EQ(out.rfind("solved swap2", 0), 0u) << out;
+  EXPECT_NE(stderrText().find("wrote " + plan_file + "\n"), std::string::npos) << stderrText();
+  EXPECT_NE(stderrText().find("wrote " + html_file + "\n"), std::string::npos) << stderrText();
   ASSERT_TRUE(fs::exists(html_file));
   EXPECT_GT(fs::file_size(html_file), 1000u);
   const Problem problem = loadProblem(kData + "swap2.yaml");
@@ -169,6 +171,8 @@ TEST_F(PlanCli, JsonSummarisesTheRunAndQuietKeepsStderrEmpty) {
   const nlohmann::json j = nlohmann::json::parse(out);
   const Plan p = loadPlan(plan_file, loadProblem(kData + "swap2.yaml"));
   EXPECT_EQ(j.at("problem"), "swap2");
+  EXPECT_EQ(j.at("format"), "sast-plan-summary/1.0");
+  EXPECT_EQ(j.at("sast_version"), SAST_VERSION);
   EXPECT_EQ(j.at("status"), "solved");
   EXPECT_EQ(j.at("reason"), "");
   EXPECT_EQ(j.at("seed"), 1);
@@ -184,6 +188,9 @@ TEST_F(PlanCli, JsonSummarisesTheRunAndQuietKeepsStderrEmpty) {
   EXPECT_EQ(j.at("motion_checks"), true);
   EXPECT_GT(j.at("profile").at("count").at("edges").get<int>(), 0);
   EXPECT_GE(j.at("profile").at("time").at("motion").get<double>(), 0.0);
+  for (const auto& [key, value] : j.at("profile").at("time").items())
+    EXPECT_EQ(key.find(' '), std::string::npos) << key;
+  EXPECT_GE(j.at("profile").at("time").at("sample_wait").get<double>(), 0.0);
 
   // Unsolved: the status and the reason, no plan file, exit 3.
   ASSERT_EQ(plan(kData + "swap2.yaml --seed 1 --timeout 0.001 --json -o " + path("none.json")), 3)
@@ -240,6 +247,27 @@ TEST_F(PlanCli, CtrlCDuringSimplificationWritesTheBestPlanSoFar) {
   EXPECT_LE(p.stats.length, p.stats.raw_length);
   const ValidationResult v = validatePlan(problem, p);
   EXPECT_TRUE(v.valid) << v.message;
+}
+
+// Interrupted, timed out and failed runs exit with statuses of their own (docs/formats.md):
+// Ctrl-C during the search of a goal beyond the arm's reach exits 130 (3 is the time limit's).
+TEST_F(PlanCli, CtrlCDuringTheSearchExits130) {
+  Problem::Data d = loadProblem(kData + "swap2.yaml").data();
+  d.obstacles[0].shape.size = {1.6, 1.0, 0.1};
+  d.obstacles[0].pose = poseFromXyzRpy({1.0, 0, -0.05}, {0, 0, 0});
+  d.goal[1] = poseFromXyzRpy({1.3, 0, 0.025}, {0, 0, 0});
+  saveProblem(Problem(d), path("unreachable.yaml"));
+  const std::string cmd = std::string("'") + SAST_EXECUTABLE + "' plan '" +
+                          path("unreachable.yaml") + "' --timeout 60 --json -o '" +
+                          path("plan.json") + "' >'" + path("stdout.txt") +
+                          "' 2>/dev/null & pid=$!; sleep 1; kill -INT $pid; wait $pid";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 130);
+  std::stringstream ss;
+  ss << std::ifstream(path("stdout.txt")).rdbuf();
+  EXPECT_EQ(nlohmann::json::parse(ss.str()).at("status"), "interrupted") << ss.str();
+  EXPECT_FALSE(fs::exists(path("plan.json")));
 }
 
 TEST_F(PlanCli, InvalidStartExitsOneWithoutAPlan) {

@@ -90,7 +90,11 @@ TEST_F(ValidateCli, JsonSaysWhereTheFirstFailureIs) {
   savePlan(plan(), problem(), valid);
   EXPECT_EQ(validate("--json " + kProblem + " " + valid), 0) << out_ << err_;
   const nlohmann::json ok = nlohmann::json::parse(out_);
-  EXPECT_EQ(ok, (nlohmann::json{{"valid", true}, {"steps", 2}, {"executed", true}}));
+  EXPECT_EQ(ok, (nlohmann::json{{"valid", true},
+                                {"steps", 2},
+                                {"executed", true},
+                                {"format", "sast-validate/1.0"},
+                                {"sast_version", SAST_VERSION}}));
   Plan p = plan();
   p.steps[1].transit[0][1] += 0.05;
   const std::string path = (dir_ / "plan.json").string();
