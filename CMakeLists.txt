@@ -92,10 +92,12 @@ add_subdirectory(src/sast)
 # The thin command-line layer.
 add_subdirectory(src/cli)
 
-# The licence (BSD 3-Clause) with the installed package, where its documentation goes:
-# share/doc/sast.
+# The licence (BSD 3-Clause) with the installed package, where its documentation goes
+# (share/doc/sast): with the README and the reference docs (docs/*.md; not the journal).
 include(GNUInstallDirs)
-install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+file(GLOB reference_docs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${reference_docs} DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 # Performance measurements (docs/simulator.md, docs/motion.md).
 if(SAST_BUILD_BENCHMARKS)

@@ -5,7 +5,8 @@
 # include in the wrong direction (sim including planner, say) therefore fails to compile.
 #
 #   core <- problems, robot, sim;  robot, sim <- motion;  motion, sim <- planner;
-#   io (core), viewer (io, robot), validate (robot, sim), bench (planner, problems, io, validate)
+#   io (core), viewer (io, robot), validate (robot, sim, motion), bench (planner, problems, io,
+#   validate)
 #   above (docs/architecture.md). viewer, the HTML replay, is the one target whose files are in
 #   another's folder (io's: src/sast/io/CMakeLists.txt).
 include(GNUInstallDirs)
@@ -26,6 +27,12 @@ function(sast_module name)
   # link the static libraries.
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
   install(TARGETS ${target} EXPORT sastTargets)
+  # `cmake --install --strip` strips executables and shared objects only; the archives' debug
+  # information (most of an unstripped RelWithDebInfo prefix: docs/architecture.md) goes too.
+  install(CODE "if(CMAKE_INSTALL_DO_STRIP)
+    execute_process(COMMAND ${CMAKE_STRIP} --strip-debug
+      \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/$<TARGET_FILE_NAME:${target}>\")
+  endif()")
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sast/${name}
           FILES_MATCHING PATTERN "*.h")
 endfunction()
