@@ -22,8 +22,10 @@ enum Status : int {
   kMalformed = 2,      ///< unreadable or malformed input, bad arguments
   kNoPlan = 3,         ///< no plan within the time limit
   kInternal = 4,       ///< an internal error (a bug): not the user's input
-  kFailed = 5,         ///< `plan`: a plan of arrangements whose motions are infeasible
+  kRejected = 5,       ///< `plan`: the plan found fails validation (a bug), not written
+  kFailed = 6,         ///< `plan`: a plan of arrangements whose motions are infeasible
   kInterrupted = 130,  ///< stopped by Ctrl-C (SIGINT): `plan`, or `bench` after writing its runs
+                       ///< (SIGTERM: 143, SIGHUP: 129, likewise)
 };
 
 /// `j`, a --json object, with the keys that say what it is (docs/formats.md): "format"

@@ -20,6 +20,7 @@
 #include "sast/planner/parameters.h"
 #include "sast/planner/sast.h"
 #include "sast/planner/simplify.h"
+#include "sast/validate/validator.h"
 
 namespace sast::cli {
 
@@ -43,10 +44,12 @@ struct PlanOptions {
 };
 
 /// `sast plan --json`: the run's summary as one JSON object (docs/formats.md).
+/// `rejected`: why the plan found failed validation (empty: it did not).
 nlohmann::json summaryJson(const PlanOptions& opts, const Problem& problem,
-                           const SastResult& result, std::uint64_t seed) {
+                           const SastResult& result, std::uint64_t seed,
+                           const std::string& rejected) {
   const PlanStats& stats = result.plan.stats;
-  const bool solved = result.status == SastStatus::Solved;
+  const bool solved = result.status == SastStatus::Solved && rejected.empty();
   nlohmann::json times = nlohmann::json::object(), counts = nlohmann::json::object();
   // JSON keys without spaces ("sample wait" is "sample_wait"); the bench logs keep the
   // profile's own names.
@@ -59,8 +62,8 @@ nlohmann::json summaryJson(const PlanOptions& opts, const Problem& problem,
   const auto ifSolved = [&](const nlohmann::json& v) { return solved ? v : null; };
   const auto path = [&](const std::string& p) { return p.empty() ? null : ifSolved(p); };
   return versioned({{"problem", problem.name()},
-                    {"status", statusName(result.status)},
-                    {"reason", result.reason},
+                    {"status", rejected.empty() ? statusName(result.status) : "failed validation"},
+                    {"reason", rejected.empty() ? result.reason : rejected},
                     {"seed", seed},
                     {"solve_time", stats.solve_time},
                     {"simplify_time", stats.simplify_time},
@@ -78,8 +81,11 @@ nlohmann::json summaryJson(const PlanOptions& opts, const Problem& problem,
 }
 
 /// The exit status of a `sast plan` that ended with `status` (docs/formats.md): solved, invalid,
-/// timed out, failed (motions infeasible) and interrupted each their own.
-int exitStatus(SastStatus status) {
+/// timed out, failed (motions infeasible) and interrupted each their own; a plan that failed
+/// validation (`rejected`) is kRejected; an interrupted one 128 + the signal, as a shell reports
+/// a process the signal ended (130 for SIGINT, also when no signal is known).
+int exitStatus(SastStatus status, const std::string& rejected, int signal) {
+  if (!rejected.empty()) return kRejected;
   switch (status) {
     case SastStatus::Solved:
       return kOk;
@@ -91,7 +97,7 @@ int exitStatus(SastStatus status) {
     case SastStatus::MotionsInfeasible:
       return kFailed;
     case SastStatus::Interrupted:
-      return kInterrupted;
+      return signal != 0 ? 128 + signal : kInterrupted;
   }
   return kInternal;
 }
@@ -137,6 +143,7 @@ int runPlan(const PlanOptions& opts) {
   Sast planner(problem, params);
   SastResult result;
   std::optional<SimplifyReport> simplified;
+  int signal = 0;  // the one that interrupted the run, if any
   {
     const InterruptFlag interrupt;
     {
@@ -154,6 +161,7 @@ int runPlan(const PlanOptions& opts) {
       result.plan = PlanSimplifier(problem, simplify)
                         .simplify(result.plan, params.seed, &*simplified, interrupt.flag());
     }
+    signal = interrupt.signal();
   }
 
   if (simplified) spdlog::info("profile: {}", simplifySummary(*simplified));
@@ -161,21 +169,33 @@ int runPlan(const PlanOptions& opts) {
   const std::string counts =
       fmt::format("{} nodes, {} stability checks, {} motion plans, seed {}", stats.nodes,
                   stats.stability_checks, stats.motion_plans, params.seed);
+  std::string rejected;  // why the plan found failed validation
   if (result.status == SastStatus::Solved) {
     result.plan.timing = timePlan(problem, result.plan, timing);
     recordParameters(result.plan, runParameters(timing));
-    if (!opts.output.empty()) {
+    // What `sast validate` would say of the file, replay included: a plan it rejects is never
+    // written as a solution (a bug of the planner or of the validator, to report).
+    const ValidationResult check = validatePlan(problem, result.plan);
+    if (!check.valid) rejected = check.message;
+    if (rejected.empty() && !opts.output.empty()) {
       savePlan(result.plan, problem, opts.output);
       spdlog::info("wrote {}", opts.output);
     }
-    if (!opts.html.empty()) {
+    if (rejected.empty() && !opts.html.empty()) {
       saveHtmlView(problem, &result.plan, opts.html);
       spdlog::info("wrote {}", opts.html);
     }
   }
   if (opts.json) {
-    std::cout << summaryJson(opts, problem, result, params.seed).dump(2) << "\n";
-    return exitStatus(result.status);
+    std::cout << summaryJson(opts, problem, result, params.seed, rejected).dump(2) << "\n";
+    return exitStatus(result.status, rejected, signal);
+  }
+  if (!rejected.empty()) {
+    std::cout << fmt::format(
+        "no plan for {}: the plan found ({} steps) fails validation, not written: {} ({}; a bug "
+        "in sast: please report it with the problem and the seed)\n",
+        problem.name(), stats.length, rejected, counts);
+    return kRejected;
   }
   switch (result.status) {
     case SastStatus::Solved:
@@ -196,14 +216,14 @@ int runPlan(const PlanOptions& opts) {
           "no plan for {}: arrangement plan of {} steps found in {:.1f} s, motions planned "
           "afterwards infeasible: {} ({})\n",
           problem.name(), result.plan.steps.size(), stats.solve_time, result.reason, counts);
-      return exitStatus(result.status);
+      return exitStatus(result.status, rejected, signal);
     case SastStatus::Timeout:
     case SastStatus::Interrupted:
       break;
   }
   std::cout << fmt::format("no plan for {} ({}) after {:.1f} s: {} ({})\n", problem.name(),
                            statusName(result.status), stats.solve_time, result.reason, counts);
-  return exitStatus(result.status);
+  return exitStatus(result.status, rejected, signal);
 }
 
 }  // namespace
