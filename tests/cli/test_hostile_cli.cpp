@@ -68,9 +68,11 @@ TEST_F(HostileCli, ARobotThatCannotBeLoadedIsBadInputForCheckAndPlan) {
       EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
     }
   }
-  // The intact arm: check loads it and judges the arrangements.
+  // The intact arm: check loads it and judges the arrangements (valid) and the objects (this
+  // test's fingers, finger_joint alone at tool0, grasp none of them: exit 1, not 2).
   const test::CliResult ok = sast("check '" + problemWithUrdf(kData + "arm6.urdf") + "'");
-  EXPECT_EQ(ok.status, 0) << ok.out << ok.err;
+  EXPECT_EQ(ok.status, 1) << ok.out << ok.err;
+  EXPECT_EQ(ok.out.rfind("start: valid\ngoal: valid\na0: invalid: no grasp", 0), 0u) << ok.out;
 }
 
 TEST_F(HostileCli, ResultsThatCannotBeWrittenToStdoutAreAnError) {
