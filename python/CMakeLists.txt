@@ -46,4 +46,6 @@ if(BUILD_TESTING)
       LABELS python TIMEOUT 600
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SAST_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;SAST_EXECUTABLE=$<TARGET_FILE:sast_cli>;${package_env}")
   endforeach()
+  # A build of the module from scratch where ccache has nothing for it (33-71 s with ccache).
+  set_tests_properties(python.test_package PROPERTIES TIMEOUT 1800)
 endif()
