@@ -61,8 +61,8 @@ void addTrajectory(CLI::App& app, int& status) {
       rest.transit.push_back(at);
       rest.close.width = rest.open.width = Robot(problem.robot()).gripper().max_opening;
       plan.timing = {rest};
-    } else if (plan.timing.empty()) {
-      plan.timing = timePlan(problem, plan, opts->timing);
+    } else {
+      plan = timedPlan(problem, std::move(plan), opts->timing);
     }
     // Streamed: 10^7 points are gigabytes of text (main() checks that stdout took it).
     std::optional<AtomicFileWriter> file;

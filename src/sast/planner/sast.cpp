@@ -127,25 +127,25 @@ Sast::Sast(const Problem& problem, SastParams params)
 Sast::~Sast() = default;
 
 std::optional<std::pair<std::string, SastFailure>> Sast::invalidity(const Arrangement& a) {
+  // `sast check`'s judgement (judgeArrangement()): the same verdict as every vertex the search
+  // adds gets, and the same displacement as `check` reports.
+  const ArrangementJudgement j = judgeArrangement(problem_, a, sim_.options());
   SastFailure f;
-  CollisionReport collision;
-  if (!sim_.collisionFree(a, &collision)) {
+  if (!j.collision_free) {
     f.check = SastCheck::Collision;
-    f.objects = {collision.a, collision.b};
-    f.amount = collision.depth;
-    return std::pair{fmt::format("{} and {} intersect ({:.1f} mm deep)", collision.a, collision.b,
-                                 collision.depth * 1e3),
+    f.objects = {j.collision.a, j.collision.b};
+    f.amount = j.collision.depth;
+    return std::pair{fmt::format("{} and {} intersect ({:.1f} mm deep)", j.collision.a,
+                                 j.collision.b, j.collision.depth * 1e3),
                      f};
   }
-  // Judged as every vertex the search adds (stableUntilRest(): early acceptance at rest).
-  StabilityReport stability;
-  if (!sim_.stableUntilRest(a, &stability)) {
-    const std::string& name = problem_.objects()[static_cast<std::size_t>(stability.object)].name;
+  if (!j.stable) {
+    const std::string& name = problem_.objects()[static_cast<std::size_t>(j.moved.object)].name;
     f.check = SastCheck::Stability;
     f.objects = {name};
-    f.amount = stability.displacement;
+    f.amount = j.moved.displacement;
     return std::pair{fmt::format("not stable: {} moves {:.1f} mm within {} s", name,
-                                 stability.displacement * 1e3, problem_.physics().settle_time),
+                                 j.moved.displacement * 1e3, problem_.physics().settle_time),
                      f};
   }
   return std::nullopt;
