@@ -96,6 +96,14 @@ TEST_F(HostileCli, TrajectoryExportStreamsAndCleansUpOnSignals) {
   const std::string args = "trajectory '" + kData + "two_cubes.yaml' '" + kData +
                            "two_cubes_plan.json' --period 0.0001 --format ros-json -o '" +
                            (dir_ / "out.csv").string() + "'";
+#if defined(__SANITIZE_ADDRESS__)
+  // Under ASan the children hold freed memory in its quarantine (256 MB by default): without it,
+  // their RSS measures what the program itself holds again (the shadow of that too).
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  ASSERT_EQ(::setenv("ASAN_OPTIONS",
+                     (std::string(asan ? asan : "") + ":quarantine_size_mb=0").c_str(), 1),
+            0);
+#endif
   // The same export at the timing's own points (a few hundred) gives the baseline.
   const std::string small =
       args.substr(0, args.find(" --period")) + " -o '" + (dir_ / "small.json").string() + "'";
