@@ -404,18 +404,49 @@ void emitArrangement(YAML::Emitter& e, const Problem& p, const Arrangement& a) {
   e << YAML::EndMap;
 }
 
+/// The line (from 1) where a second YAML document starts in `yaml`: a document marker, `---` at
+/// the start of a line (alone or before a space), after the first document's content, or
+/// content after a document end (`...`); 0 when there is none. Comments, blank lines and
+/// directives are not content.
+std::size_t secondDocumentLine(const std::string& yaml) {
+  bool content = false, ended = false;
+  std::size_t line = 1;
+  for (std::size_t at = 0; at < yaml.size(); ++line) {
+    const std::size_t end = std::min(yaml.find('\n', at), yaml.size());
+    const std::string l = yaml.substr(at, end - at);
+    at = end + 1;
+    const auto marker = [&l](const char* m) {
+      return l.compare(0, 3, m) == 0 &&
+             (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    };
+    if (marker("---")) {
+      if (content) return line;
+      continue;
+    }
+    if (marker("...")) {
+      ended = true;
+      continue;
+    }
+    const std::size_t first = l.find_first_not_of(" \t\r");
+    if (first == std::string::npos || l[first] == '#' || (first == 0 && l[0] == '%')) continue;
+    if (ended) return line;
+    content = true;
+  }
+  return 0;
+}
+
 }  // namespace
 
 Problem parseProblem(const std::string& yaml, const std::string& file) {
   try {
     YAML::Node root;
     try {
-      // Every document: one after the problem (a second `---`) would be silently ignored.
-      const std::vector<YAML::Node> documents = YAML::LoadAll(yaml);
-      if (documents.size() > 1)
-        throw InputError("line " + std::to_string(documents[1].Mark().line + 1) +
+      // A document after the problem would be silently ignored. Found by its marker, not by
+      // yaml-cpp's LoadAll, which the fuzzer drove into a timeout on 413 bytes with NULs.
+      if (const std::size_t line = secondDocumentLine(yaml))
+        throw InputError("line " + std::to_string(line) +
                          ": a second YAML document (---): a problem file holds one");
-      if (!documents.empty()) root = documents[0];
+      root = YAML::Load(yaml);
     } catch (const YAML::Exception& ex) {
       throw InputError("line " + std::to_string(ex.mark.line + 1) +
                        ": YAML syntax error: " + printable(ex.msg, 200));
